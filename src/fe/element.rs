@@ -1,0 +1,244 @@
+//! One explicit step of a one-point 8-node brick, in the order OpenRadioss documents for its
+//! solid kernel (sforc3.F): gather -> gradient operator and volume -> rate of deformation and
+//! spin -> Jaumann rotation -> material -> bulk viscosity and element time step ->
+//! hourglass -> internal force. The kernel writes the 8 nodal forces of the element; the
+//! solver sums them at the nodes in a fixed order.
+
+use crate::fe::hex8::{self, Vec3, GAMMA};
+use crate::fe::material::{contract, Material, MaterialPoint, Sym};
+
+/// Flanagan-Belytschko hourglass control with the orthogonalised vectors
+/// gamma = Gamma - (Gamma . x) b / V (FB 1981; LS-DYNA IHQ=3 / IHQ=5 analogues).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum HourglassForm {
+    /// Viscous: f = -a_h q, a_h = (Q_H/4) rho V^(2/3) c (LS-DYNA IHQ 1-3; OpenRadioss shvis3).
+    Viscous,
+    /// Stiffness: Q += k_h dt q, k_h = 0.038 Q_H (K + 4G/3) V^(1/3) (OpenRadioss s_hg5.F,
+    /// fe-algorithms.md section 2.2), rotated with the element spin.
+    Stiffness,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct KernelParams {
+    pub hourglass: HourglassForm,
+    /// Q_H, default 0.1 (LS-DYNA QM / OpenRadioss /PROP/SOLID default).
+    pub hourglass_coefficient: f64,
+    /// Q1 (quadratic) and Q2 (linear) of q = rho l (Q1^2 l trD^2 - Q2 c trD), trD < 0,
+    /// l = V^(1/3); LS-DYNA defaults 1.5 and 0.06, Q1 entering squared.
+    pub q_quadratic: f64,
+    pub q_linear: f64,
+    /// Failed elements are deleted (MAT_013 REM = 0) when true, kept as fluid otherwise.
+    pub erode_failed: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementState {
+    pub mp: MaterialPoint,
+    /// Stiffness-form hourglass resultants, one 3-vector per mode.
+    pub hourglass_force: [Vec3; 4],
+    pub volume: f64,
+    pub volume0: f64,
+    pub mass: f64,
+    /// Bulk-viscosity pressure of the last step (for output).
+    pub viscous_pressure: f64,
+    pub internal_energy: f64,
+    pub hourglass_energy: f64,
+    pub alive: bool,
+}
+
+impl ElementState {
+    pub fn new(volume0: f64, density: f64) -> Self {
+        ElementState {
+            mp: MaterialPoint::default(),
+            hourglass_force: [[0.0; 3]; 4],
+            volume: volume0,
+            volume0,
+            mass: density * volume0,
+            viscous_pressure: 0.0,
+            internal_energy: 0.0,
+            hourglass_energy: 0.0,
+            alive: true,
+        }
+    }
+    pub fn density(&self) -> f64 {
+        self.mass / self.volume
+    }
+}
+
+/// What happened to the element in this step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Event {
+    None,
+    /// The material failed; with erosion on, the element is now deleted.
+    Failed,
+    /// Non-positive volume: the mesh has inverted here.
+    Inverted(f64),
+}
+
+/// Advances one live element by `dt` (velocities at t^{n+1/2}, coordinates at t^{n+1}) and
+/// writes its nodal forces (internal + hourglass; the force on the node). Returns the stable
+/// element step and the event.
+#[inline]
+pub fn step<M: Material>(
+    mat: &M,
+    p: &KernelParams,
+    x: &[Vec3; 8],
+    v: &[Vec3; 8],
+    dt: f64,
+    st: &mut ElementState,
+    force: &mut [Vec3; 8],
+) -> (f64, Event) {
+    *force = [[0.0; 3]; 8];
+    if !st.alive {
+        return (f64::INFINITY, Event::None);
+    }
+    // Gradient operator and volume.
+    let (grad, vol) = hex8::volume_gradient(x);
+    if !(vol > 0.0) {
+        return (0.0, Event::Inverted(vol));
+    }
+    let inv_v = 1.0 / vol;
+    // Velocity gradient L = (1/V) sum_I v_I (x) dV/dx_I.
+    let mut l = [[0.0; 3]; 3];
+    for k in 0..8 {
+        for i in 0..3 {
+            for j in 0..3 {
+                l[i][j] += v[k][i] * grad[k][j];
+            }
+        }
+    }
+    l.iter_mut().for_each(|r| r.iter_mut().for_each(|a| *a *= inv_v));
+    let d: Sym = [l[0][0], l[1][1], l[2][2], 0.5 * (l[0][1] + l[1][0]), 0.5 * (l[1][2] + l[2][1]), 0.5 * (l[2][0] + l[0][2])];
+    // Spin increments (W dt), W = (L - L^T)/2: w = [W_yz, W_zx, W_xy].
+    let wx = 0.5 * (l[2][1] - l[1][2]) * dt;
+    let wy = 0.5 * (l[0][2] - l[2][0]) * dt;
+    let wz = 0.5 * (l[1][0] - l[0][1]) * dt;
+    let de: Sym = d.map(|a| a * dt);
+
+    // Jaumann rotation of the deviator: s += (W s - s W) dt.
+    let s_old = jaumann_rotate(&st.mp.deviator, wx, wy, wz);
+    let p_old = st.mp.pressure;
+    st.mp.deviator = s_old;
+    let failed_now = mat.update(&mut st.mp, &de, vol / st.volume0);
+
+    // Bulk viscosity (compression only) and the element time step.
+    let rho = st.mass * inv_v;
+    let c = (mat.wave_modulus(&st.mp) / rho).sqrt();
+    let tr_d = d[0] + d[1] + d[2];
+    let l_q = vol.cbrt();
+    let (q, q_speed) = if tr_d < 0.0 {
+        let q_speed = p.q_linear * c + p.q_quadratic * p.q_quadratic * l_q * (-tr_d);
+        (rho * l_q * q_speed * (-tr_d), q_speed)
+    } else {
+        (0.0, 0.0)
+    };
+    let length = vol / hex8::max_face_area(x);
+    let dt_element = length / (q_speed + (q_speed * q_speed + c * c).sqrt());
+
+    // Stress power: trapezoid over the step of the deviator and pressure, plus viscosity.
+    let s = st.mp.deviator;
+    let s_mid: Sym = std::array::from_fn(|i| 0.5 * (s[i] + s_old[i]));
+    let p_mid = 0.5 * (st.mp.pressure + p_old);
+    let avg_vol = 0.5 * (vol + st.volume);
+    st.internal_energy += avg_vol * (contract(&s_mid, &de) - (p_mid + q) * (de[0] + de[1] + de[2]));
+    st.volume = vol;
+    st.viscous_pressure = q;
+
+    let event = if failed_now {
+        if p.erode_failed {
+            st.alive = false;
+            return (f64::INFINITY, Event::Failed);
+        }
+        Event::Failed
+    } else {
+        Event::None
+    };
+
+    // Internal force on node I: -sigma_eff . dV/dx_I, sigma_eff = s - (p + q) I.
+    let ptot = st.mp.pressure + q;
+    let sig = [s[0] - ptot, s[1] - ptot, s[2] - ptot, s[3], s[4], s[5]];
+    for k in 0..8 {
+        let g = grad[k];
+        force[k] = [
+            -(sig[0] * g[0] + sig[3] * g[1] + sig[5] * g[2]),
+            -(sig[3] * g[0] + sig[1] * g[1] + sig[4] * g[2]),
+            -(sig[5] * g[0] + sig[4] * g[1] + sig[2] * g[2]),
+        ];
+    }
+    hourglass(mat, p, x, v, &grad, inv_v, vol, rho, c, dt, [wx, wy, wz], st, force);
+    (dt_element, event)
+}
+
+/// s <- s + (W s - s W) dt for the spin increments w = W dt (OpenRadioss srota3.F form).
+#[inline(always)]
+fn jaumann_rotate(s: &Sym, wx: f64, wy: f64, wz: f64) -> Sym {
+    let [xx, yy, zz, xy, yz, zx] = *s;
+    [
+        xx - 2.0 * wz * xy + 2.0 * wy * zx,
+        yy + 2.0 * wz * xy - 2.0 * wx * yz,
+        zz - 2.0 * wy * zx + 2.0 * wx * yz,
+        xy + wz * (xx - yy) + wy * yz - wx * zx,
+        yz + wx * (yy - zz) + wz * zx - wy * xy,
+        zx + wy * (zz - xx) + wx * xy - wz * yz,
+    ]
+}
+
+/// Flanagan-Belytschko hourglass forces, added to `force`; hourglass work goes to
+/// `st.hourglass_energy`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn hourglass<M: Material>(
+    mat: &M,
+    p: &KernelParams,
+    x: &[Vec3; 8],
+    v: &[Vec3; 8],
+    grad: &[Vec3; 8],
+    inv_v: f64,
+    vol: f64,
+    rho: f64,
+    c: f64,
+    dt: f64,
+    spin: Vec3,
+    st: &mut ElementState,
+    force: &mut [Vec3; 8],
+) {
+    if p.hourglass_coefficient == 0.0 {
+        return;
+    }
+    let viscous = 0.25 * p.hourglass_coefficient * rho * vol.powf(2.0 / 3.0) * c;
+    let stiffness = 0.038 * p.hourglass_coefficient * mat.wave_modulus(&st.mp) * vol.cbrt();
+    let mut power = 0.0;
+    for (mode, gam) in GAMMA.iter().enumerate() {
+        // gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V
+        let mut h = [0.0; 3];
+        for k in 0..8 {
+            for i in 0..3 {
+                h[i] += x[k][i] * gam[k];
+            }
+        }
+        let gamma: [f64; 8] = std::array::from_fn(|k| gam[k] - hex8::dot(h, grad[k]) * inv_v);
+        let mut rate = [0.0; 3];
+        for k in 0..8 {
+            for i in 0..3 {
+                rate[i] += v[k][i] * gamma[k];
+            }
+        }
+        let resultant = match p.hourglass {
+            HourglassForm::Viscous => rate.map(|r| viscous * r),
+            HourglassForm::Stiffness => {
+                let q = &mut st.hourglass_force[mode];
+                // Rotate the stored resultant with the element (q += w x q), then increment.
+                let wq = hex8::cross(spin, *q);
+                *q = [0, 1, 2].map(|i| q[i] + wq[i] + stiffness * dt * rate[i]);
+                *q
+            }
+        };
+        power += hex8::dot(resultant, rate);
+        for k in 0..8 {
+            for i in 0..3 {
+                force[k][i] -= resultant[i] * gamma[k];
+            }
+        }
+    }
+    st.hourglass_energy += power * dt;
+}

@@ -1,0 +1,141 @@
+//! Geometry of the uniform-gradient 8-node brick (Flanagan & Belytschko 1981, IJNME 17:679).
+//!
+//! The mean-quadrature gradient operator is b_I = (1/V) dV/dx_I, where V is the exact volume
+//! of the trilinear brick. Because V is a cubic in the nodal coordinates, dV/dx_I is a sum of
+//! cross products of nodal positions; the closed form below was derived symbolically
+//! (sympy, exact integration of det J) for node 0 and carried to the other nodes by the
+//! rotations of the cube (`ROTATED`). Summed over the elements around an interior node,
+//! dV/dx_I vanishes identically, which is why this operator passes the patch test on
+//! distorted meshes (models.md section 3; MacNeal & Harder 1985).
+
+pub type Vec3 = [f64; 3];
+
+/// Local renumbering that carries node 0 to node I by a rotation of the reference cube:
+/// row I lists, for k = 0..8, the node that plays the role of k.
+const ROTATED: [[usize; 8]; 8] = [
+    [0, 1, 2, 3, 4, 5, 6, 7],
+    [1, 0, 4, 5, 2, 3, 7, 6],
+    [2, 3, 0, 1, 6, 7, 4, 5],
+    [3, 2, 6, 7, 0, 1, 5, 4],
+    [4, 5, 1, 0, 7, 6, 2, 3],
+    [5, 4, 7, 6, 1, 0, 3, 2],
+    [6, 7, 3, 2, 5, 4, 0, 1],
+    [7, 6, 5, 4, 3, 2, 1, 0],
+];
+
+/// Hourglass base vectors Gamma (Flanagan & Belytschko 1981, eq. 21) for the node order
+/// of `mesh`: eta*zeta, xi*zeta, xi*eta, xi*eta*zeta.
+pub const GAMMA: [[f64; 8]; 4] = [
+    [1.0, 1.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0],
+    [1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0],
+    [1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0],
+    [-1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0, -1.0],
+];
+
+#[inline(always)]
+pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+#[inline(always)]
+pub fn sub(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+#[inline(always)]
+pub fn add(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+#[inline(always)]
+pub fn dot(a: Vec3, b: Vec3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Returns (dV/dx_I for I = 0..8, V). Coordinates are taken relative to the centroid to
+/// keep round-off independent of where the element sits.
+#[inline]
+pub fn volume_gradient(x: &[Vec3; 8]) -> ([Vec3; 8], f64) {
+    let mut c = [0.0; 3];
+    for p in x {
+        c = add(c, *p);
+    }
+    let c = c.map(|s| s * 0.125);
+    let p: [Vec3; 8] = std::array::from_fn(|k| sub(x[k], c));
+    let mut grad = [[0.0; 3]; 8];
+    let mut vol = 0.0;
+    for (node, r) in ROTATED.iter().enumerate() {
+        let q = |k: usize| p[r[k]];
+        // dV/dx_0 = (1/12) [p1 x (p4 + p5 - p2 - p3) + p3 x (p2 - p4 - p7) + p4 x (p7 - p5)]
+        let t1 = cross(q(1), sub(add(q(4), q(5)), add(q(2), q(3))));
+        let t2 = cross(q(3), sub(q(2), add(q(4), q(7))));
+        let t3 = cross(q(4), sub(q(7), q(5)));
+        let g = add(add(t1, t2), t3).map(|s| s / 12.0);
+        vol += dot(g, p[node]);
+        grad[node] = g;
+    }
+    // Euler's theorem for the homogeneous cubic V: V = (1/3) sum_I x_I . dV/dx_I.
+    (grad, vol / 3.0)
+}
+
+/// Largest face area, for the characteristic length L_e = V / A_max (LS-DYNA solids).
+#[inline]
+pub fn max_face_area(x: &[Vec3; 8]) -> f64 {
+    crate::fe::mesh::HEX_FACES
+        .iter()
+        .map(|f| {
+            let n = cross(sub(x[f[2]], x[f[0]]), sub(x[f[3]], x[f[1]]));
+            0.5 * dot(n, n).sqrt()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_cube() -> [Vec3; 8] {
+        [
+            [0., 0., 0.],
+            [1., 0., 0.],
+            [1., 1., 0.],
+            [0., 1., 0.],
+            [0., 0., 1.],
+            [1., 0., 1.],
+            [1., 1., 1.],
+            [0., 1., 1.],
+        ]
+    }
+
+    /// A sheared, stretched brick has the volume of the parallelepiped: det of the edge vectors.
+    #[test]
+    fn parallelepiped_volume() {
+        let a = [2.0, 0.1, 0.0];
+        let b = [0.3, 1.5, 0.2];
+        let c = [0.1, -0.2, 0.7];
+        let x: [Vec3; 8] = std::array::from_fn(|k| {
+            let (i, j, l) = ([0., 1., 1., 0., 0., 1., 1., 0.][k], [0., 0., 1., 1., 0., 0., 1., 1.][k], (k / 4) as f64);
+            [0, 1, 2].map(|d| 5.0 + i * a[d] + j * b[d] + l * c[d])
+        });
+        let (_, v) = volume_gradient(&x);
+        assert!((v - dot(a, cross(b, c))).abs() < 1e-12 * v);
+    }
+
+    /// The gradient operator reproduces the gradient of a linear field exactly:
+    /// sum_I u_I (x) b_I = grad(u) V, here for u = x (identity).
+    #[test]
+    fn gradient_of_linear_field_on_distorted_brick() {
+        let mut x = unit_cube();
+        x[6] = [1.3, 1.1, 1.2];
+        x[1] = [0.9, -0.1, 0.05];
+        let (g, v) = volume_gradient(&x);
+        for i in 0..3 {
+            for j in 0..3 {
+                let s: f64 = (0..8).map(|k| x[k][i] * g[k][j]).sum::<f64>() / v;
+                assert!((s - if i == j { 1.0 } else { 0.0 }).abs() < 1e-13, "{i}{j}: {s}");
+            }
+        }
+        // Hourglass vectors of a brick are orthogonal to its linear fields after
+        // Flanagan-Belytschko projection; the raw Gamma are orthogonal to constants.
+        for gam in GAMMA {
+            assert_eq!(gam.iter().sum::<f64>(), 0.0);
+        }
+    }
+}

@@ -1,0 +1,211 @@
+//! Hexahedral mesh: nodes, 8-node bricks (LS-DYNA node order), named node sets, the
+//! node -> element incidence used for deterministic force assembly, and the face topology
+//! (every face knows its one or two elements) on which exterior surfaces and eroding
+//! contact are built.
+//!
+//! Node order of a brick (natural coordinates xi, eta, zeta):
+//! 0 (-,-,-) 1 (+,-,-) 2 (+,+,-) 3 (-,+,-) 4 (-,-,+) 5 (+,-,+) 6 (+,+,+) 7 (-,+,+).
+
+use std::collections::{BTreeMap, HashMap};
+
+/// No element on this side of a face.
+pub const NO_ELEMENT: u32 = u32::MAX;
+
+/// Local node numbers of the six faces, ordered so that the normal points out of the brick.
+pub const HEX_FACES: [[usize; 4]; 6] = [
+    [0, 3, 2, 1], // zeta = -1
+    [4, 5, 6, 7], // zeta = +1
+    [0, 1, 5, 4], // eta = -1
+    [2, 3, 7, 6], // eta = +1
+    [0, 4, 7, 3], // xi = -1
+    [1, 2, 6, 5], // xi = +1
+];
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshError(pub String);
+
+impl std::fmt::Display for MeshError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+impl std::error::Error for MeshError {}
+
+/// A quadrilateral face of the mesh with the elements on its two sides.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Face {
+    /// Nodes, ordered outward for `elements[0]`.
+    pub nodes: [u32; 4],
+    /// `elements[1] == NO_ELEMENT` for a face on the outer boundary.
+    pub elements: [u32; 2],
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct Mesh {
+    pub coords: Vec<[f64; 3]>,
+    pub hexes: Vec<[u32; 8]>,
+    pub node_sets: BTreeMap<String, Vec<u32>>,
+}
+
+/// Compressed node -> (element, local node) incidence, sorted by element: the fixed order in
+/// which element forces are summed at a node, independent of the thread count.
+#[derive(Debug, Clone)]
+pub struct Incidence {
+    pub offsets: Vec<u32>,
+    /// `8 * element + local_node`.
+    pub slots: Vec<u32>,
+}
+
+impl Mesh {
+    pub fn n_nodes(&self) -> usize {
+        self.coords.len()
+    }
+    pub fn n_elements(&self) -> usize {
+        self.hexes.len()
+    }
+
+    /// Checks connectivity and orientation: every node index exists and every brick has a
+    /// positive volume (an inverted or degenerate element is an error naming the element).
+    pub fn check(&self) -> Result<(), MeshError> {
+        let n = self.coords.len() as u32;
+        for (e, hex) in self.hexes.iter().enumerate() {
+            if let Some(bad) = hex.iter().find(|&&i| i >= n) {
+                return Err(MeshError(format!("element {e}: node {bad} does not exist ({n} nodes)")));
+            }
+            let x = self.element_coords(e);
+            let (_, vol) = crate::fe::hex8::volume_gradient(&x);
+            if !(vol > 0.0) {
+                return Err(MeshError(format!(
+                    "element {e} is inverted or degenerate (volume {vol:.3e} m^3): check its node order {hex:?}"
+                )));
+            }
+        }
+        for (name, set) in &self.node_sets {
+            if let Some(bad) = set.iter().find(|&&i| i >= n) {
+                return Err(MeshError(format!("node set `{name}`: node {bad} does not exist")));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn element_coords(&self, e: usize) -> [[f64; 3]; 8] {
+        let hex = &self.hexes[e];
+        std::array::from_fn(|k| self.coords[hex[k] as usize])
+    }
+
+    pub fn incidence(&self) -> Incidence {
+        let mut count = vec![0u32; self.n_nodes() + 1];
+        for hex in &self.hexes {
+            for &n in hex {
+                count[n as usize + 1] += 1;
+            }
+        }
+        for i in 0..self.n_nodes() {
+            count[i + 1] += count[i];
+        }
+        let mut fill = count.clone();
+        let mut slots = vec![0u32; count[self.n_nodes()] as usize];
+        for (e, hex) in self.hexes.iter().enumerate() {
+            for (k, &n) in hex.iter().enumerate() {
+                let at = &mut fill[n as usize];
+                slots[*at as usize] = 8 * e as u32 + k as u32;
+                *at += 1;
+            }
+        }
+        Incidence { offsets: count, slots }
+    }
+
+    /// All faces, each once, with the elements on both sides (in element order: deterministic).
+    pub fn faces(&self) -> Vec<Face> {
+        let mut index: HashMap<[u32; 4], usize> = HashMap::with_capacity(self.hexes.len() * 3);
+        let mut faces: Vec<Face> = Vec::with_capacity(self.hexes.len() * 3);
+        for (e, hex) in self.hexes.iter().enumerate() {
+            for local in HEX_FACES {
+                let nodes = local.map(|k| hex[k]);
+                let mut key = nodes;
+                key.sort_unstable();
+                match index.get(&key) {
+                    Some(&f) => faces[f].elements[1] = e as u32,
+                    None => {
+                        index.insert(key, faces.len());
+                        faces.push(Face { nodes, elements: [e as u32, NO_ELEMENT] });
+                    }
+                }
+            }
+        }
+        faces
+    }
+
+    /// Nodes whose coordinate `axis` is within `tol` of `value`.
+    pub fn nodes_where(&self, pred: impl Fn(&[f64; 3]) -> bool) -> Vec<u32> {
+        (0..self.coords.len() as u32).filter(|&i| pred(&self.coords[i as usize])).collect()
+    }
+}
+
+/// Structured brick mesh of the box `origin + [0, size]` with `n = [nx, ny, nz]` elements.
+pub fn block(origin: [f64; 3], size: [f64; 3], n: [usize; 3]) -> Result<Mesh, MeshError> {
+    if n.iter().any(|&k| k == 0) || size.iter().any(|&s| !(s > 0.0)) {
+        return Err(MeshError(format!("block mesh needs positive sizes and counts, got size {size:?}, n {n:?}")));
+    }
+    let [nx, ny, nz] = n;
+    let node = |i: usize, j: usize, k: usize| (i + (nx + 1) * (j + (ny + 1) * k)) as u32;
+    let mut coords = Vec::with_capacity((nx + 1) * (ny + 1) * (nz + 1));
+    for k in 0..=nz {
+        for j in 0..=ny {
+            for i in 0..=nx {
+                coords.push([
+                    origin[0] + size[0] * i as f64 / nx as f64,
+                    origin[1] + size[1] * j as f64 / ny as f64,
+                    origin[2] + size[2] * k as f64 / nz as f64,
+                ]);
+            }
+        }
+    }
+    let mut hexes = Vec::with_capacity(nx * ny * nz);
+    for k in 0..nz {
+        for j in 0..ny {
+            for i in 0..nx {
+                hexes.push([
+                    node(i, j, k),
+                    node(i + 1, j, k),
+                    node(i + 1, j + 1, k),
+                    node(i, j + 1, k),
+                    node(i, j, k + 1),
+                    node(i + 1, j, k + 1),
+                    node(i + 1, j + 1, k + 1),
+                    node(i, j + 1, k + 1),
+                ]);
+            }
+        }
+    }
+    Ok(Mesh { coords, hexes, node_sets: BTreeMap::new() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn block_faces_and_incidence() {
+        let m = block([0.0; 3], [2.0, 1.0, 1.0], [2, 1, 1]).unwrap();
+        assert_eq!(m.n_nodes(), 12);
+        let faces = m.faces();
+        // 2 bricks: 12 faces counted per brick, one shared.
+        assert_eq!(faces.len(), 11);
+        assert_eq!(faces.iter().filter(|f| f.elements[1] != NO_ELEMENT).count(), 1);
+        let inc = m.incidence();
+        assert_eq!(inc.slots.len(), 16);
+        m.check().unwrap();
+    }
+
+    #[test]
+    fn inverted_element_is_named() {
+        let mut m = block([0.0; 3], [1.0; 3], [1, 1, 2]).unwrap();
+        m.hexes[1].swap(0, 4);
+        m.hexes[1].swap(1, 5);
+        m.hexes[1].swap(2, 6);
+        m.hexes[1].swap(3, 7);
+        let err = m.check().unwrap_err().to_string();
+        assert!(err.contains("element 1"), "{err}");
+    }
+}

@@ -1,0 +1,9 @@
+//! Explicit finite-element mode: a Lagrangian ice body of one-point 8-node bricks.
+pub mod element;
+pub mod energy;
+pub mod hex8;
+pub mod material;
+pub mod mesh;
+pub mod model;
+pub mod solver;
+pub mod water;

@@ -1,0 +1,82 @@
+//! What an FE simulation is made of: mesh, material, kernel settings, boundary conditions,
+//! loads and the water. Built by `scenario` from a case file, or directly by tests.
+
+use crate::fe::element::KernelParams;
+use crate::fe::hex8::Vec3;
+use crate::fe::material::{Elastic, ElasticPlasticFailure, Material};
+use crate::fe::mesh::Mesh;
+use crate::fe::water::Water;
+
+#[derive(Debug, Clone, Copy)]
+pub enum MaterialModel {
+    Elastic(Elastic),
+    ElasticPlasticFailure(ElasticPlasticFailure),
+}
+
+impl MaterialModel {
+    pub fn as_dyn(&self) -> &dyn Material {
+        match self {
+            MaterialModel::Elastic(m) => m,
+            MaterialModel::ElasticPlasticFailure(m) => m,
+        }
+    }
+}
+
+/// Prescribed velocity on selected components of a node set, v(t) = velocity * min(t/ramp, 1)
+/// (ramp = 0: applied at once). Zero velocity on all components is a fixed support.
+#[derive(Debug, Clone)]
+pub struct VelocityBc {
+    pub name: String,
+    pub nodes: Vec<u32>,
+    pub components: [bool; 3],
+    pub velocity: Vec3,
+    pub ramp_time: f64,
+}
+
+impl VelocityBc {
+    pub fn fixed(name: &str, nodes: Vec<u32>) -> Self {
+        VelocityBc { name: name.into(), nodes, components: [true; 3], velocity: [0.0; 3], ramp_time: 0.0 }
+    }
+    pub fn factor(&self, t: f64) -> f64 {
+        if self.ramp_time > 0.0 { (t / self.ramp_time).min(1.0) } else { 1.0 }
+    }
+    /// d(factor)/dt, for the reaction force of an accelerating support.
+    pub fn factor_rate(&self, t: f64) -> f64 {
+        if self.ramp_time > 0.0 && t < self.ramp_time { 1.0 / self.ramp_time } else { 0.0 }
+    }
+}
+
+/// Force per node on a node set, ramped linearly over `ramp_time`.
+#[derive(Debug, Clone)]
+pub struct NodalLoad {
+    pub name: String,
+    pub nodes: Vec<u32>,
+    pub force_per_node: Vec3,
+    pub ramp_time: f64,
+}
+
+impl NodalLoad {
+    pub fn factor(&self, t: f64) -> f64 {
+        if self.ramp_time > 0.0 { (t / self.ramp_time).min(1.0) } else { 1.0 }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub mesh: Mesh,
+    pub material: MaterialModel,
+    pub density: f64,
+    pub kernel: KernelParams,
+    /// Fraction of the Courant limit used as the step (0.9: LS-DYNA TSSFAC default).
+    pub time_step_scale: f64,
+    /// Body acceleration (gravity), m/s^2.
+    pub gravity: Vec3,
+    pub water: Option<Water>,
+    pub velocity_bcs: Vec<VelocityBc>,
+    pub loads: Vec<NodalLoad>,
+    /// Mass-proportional damping alpha (f = -alpha m v), for dynamic relaxation of
+    /// quasi-static verification problems; 0 in physical runs.
+    pub mass_damping: f64,
+    /// Initial nodal velocity (same for all nodes).
+    pub initial_velocity: Vec3,
+}

@@ -1,0 +1,485 @@
+//! Explicit central-difference time integration with lumped mass (seed 002 eq. 2-8;
+//! Belytschko, Liu & Moran 2000, box 6.1), variable step dt = s * min_e dt_e recomputed every
+//! step. One `step()` reads top to bottom:
+//!   v(n+1/2) = v(n) + dt/2 a(n); supports; x(n+1) = x(n) + dt v(n+1/2);
+//!   element forces and dt_e (parallel, per element); nodal sums in fixed order;
+//!   external forces (gravity, water, loads); a(n+1); reactions; work; v(n+1).
+//! Results are bit-identical for any thread count: every element writes its own force
+//! buffer, nodes sum their elements in element order, and reductions are min/ordered.
+
+use rayon::prelude::*;
+
+use crate::fe::element::{self, ElementState, Event};
+use crate::fe::energy::Energies;
+use crate::fe::hex8::{self, Vec3};
+use crate::fe::material::Material;
+use crate::fe::mesh::{Face, Incidence, NO_ELEMENT};
+use crate::fe::model::{MaterialModel, Model};
+
+/// Why a run stopped early.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolverError {
+    InvertedElement { element: usize, volume: f64, time: f64 },
+    NotFinite { node: usize, time: f64 },
+    EnergyError { error: f64, limit: f64, time: f64 },
+    TimeStepCollapse { dt: f64, dt0: f64, time: f64 },
+    NoLiveElements { time: f64 },
+}
+
+impl std::fmt::Display for SolverError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolverError::InvertedElement { element, volume, time } => write!(
+                f,
+                "element {element} inverted (volume {volume:.3e} m^3) at t = {time:.6e} s: the mesh has collapsed there"
+            ),
+            SolverError::NotFinite { node, time } => {
+                write!(f, "non-finite position or velocity at node {node} at t = {time:.6e} s (numerical blow-up)")
+            }
+            SolverError::EnergyError { error, limit, time } => write!(
+                f,
+                "energy error {:.2} % exceeds the limit {:.2} % (fe.max_energy_error) at t = {time:.6e} s",
+                100.0 * error,
+                100.0 * limit
+            ),
+            SolverError::TimeStepCollapse { dt, dt0, time } => write!(
+                f,
+                "time step collapsed to {dt:.3e} s (initial {dt0:.3e} s) at t = {time:.6e} s"
+            ),
+            SolverError::NoLiveElements { time } => write!(f, "all elements have eroded at t = {time:.6e} s"),
+        }
+    }
+}
+impl std::error::Error for SolverError {}
+
+/// Limits of the numerical watchdog.
+#[derive(Debug, Clone, Copy)]
+pub struct Watchdog {
+    pub max_energy_error: f64,
+    /// Stop when dt < min_dt_fraction * dt(0).
+    pub min_dt_fraction: f64,
+}
+
+impl Default for Watchdog {
+    fn default() -> Self {
+        Watchdog { max_energy_error: 0.05, min_dt_fraction: 1e-3 }
+    }
+}
+
+pub struct Simulation {
+    pub model: Model,
+    pub x: Vec<Vec3>,
+    pub v: Vec<Vec3>,
+    pub a: Vec<Vec3>,
+    pub mass: Vec<f64>,
+    pub elements: Vec<ElementState>,
+    pub time: f64,
+    /// The step about to be taken, dt(n+1/2).
+    pub dt: f64,
+    pub dt_initial: f64,
+    pub steps: u64,
+    pub energy: Energies,
+    pub watchdog: Watchdog,
+    /// Total reaction force of each velocity BC (force the support exerts on the ice), N.
+    pub reactions: Vec<Vec3>,
+    /// Elements deleted so far.
+    pub eroded_count: usize,
+    incidence: Incidence,
+    faces: Vec<Face>,
+    /// Faces with exactly one live element, oriented outward of it.
+    exterior: Vec<Face>,
+    element_faces: Vec<[u32; 6]>,
+    element_force: Vec<[Vec3; 8]>,
+    element_buoyancy: Vec<f64>,
+    element_event: Vec<u8>,
+    f_ext: Vec<Vec3>,
+    /// Per node and component: index of the prescribing BC, or u32::MAX.
+    prescribed: Vec<[u32; 3]>,
+    pool: rayon::ThreadPool,
+}
+
+const FREE: u32 = u32::MAX;
+const EVENT_NONE: u8 = 0;
+const EVENT_FAILED: u8 = 1;
+
+impl Simulation {
+    /// Sets up the state at t = 0; `threads = 0` uses all cores.
+    pub fn new(model: Model, threads: usize) -> Result<Simulation, crate::fe::mesh::MeshError> {
+        model.mesh.check()?;
+        let mesh = &model.mesh;
+        let n_nodes = mesh.n_nodes();
+        let x = mesh.coords.clone();
+        let mut mass = vec![0.0; n_nodes];
+        let elements: Vec<ElementState> = (0..mesh.n_elements())
+            .map(|e| {
+                let (_, vol) = hex8::volume_gradient(&mesh.element_coords(e));
+                let st = ElementState::new(vol, model.density);
+                for &n in &mesh.hexes[e] {
+                    mass[n as usize] += 0.125 * st.mass;
+                }
+                st
+            })
+            .collect();
+        let mut prescribed = vec![[FREE; 3]; n_nodes];
+        for (b, bc) in model.velocity_bcs.iter().enumerate() {
+            for &n in &bc.nodes {
+                for d in 0..3 {
+                    if bc.components[d] {
+                        prescribed[n as usize][d] = b as u32;
+                    }
+                }
+            }
+        }
+        let faces = mesh.faces();
+        let mut element_faces = vec![[u32::MAX; 6]; mesh.n_elements()];
+        let mut filled = vec![0usize; mesh.n_elements()];
+        for (f, face) in faces.iter().enumerate() {
+            for &e in face.elements.iter().filter(|&&e| e != NO_ELEMENT) {
+                element_faces[e as usize][filled[e as usize]] = f as u32;
+                filled[e as usize] += 1;
+            }
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| crate::fe::mesh::MeshError(format!("cannot start the thread pool: {e}")))?;
+        let v = vec![model.initial_velocity; n_nodes];
+        let n_elements = mesh.n_elements();
+        let mut sim = Simulation {
+            incidence: mesh.incidence(),
+            x,
+            v,
+            a: vec![[0.0; 3]; n_nodes],
+            mass,
+            elements,
+            time: 0.0,
+            dt: 0.0,
+            dt_initial: 0.0,
+            steps: 0,
+            energy: Energies::default(),
+            watchdog: Watchdog::default(),
+            reactions: vec![[0.0; 3]; model.velocity_bcs.len()],
+            eroded_count: 0,
+            faces,
+            exterior: Vec::new(),
+            element_faces,
+            element_force: vec![[[0.0; 3]; 8]; n_elements],
+            element_buoyancy: vec![0.0; n_elements],
+            element_event: vec![EVENT_NONE; n_elements],
+            f_ext: vec![[0.0; 3]; n_nodes],
+            prescribed,
+            pool,
+            model,
+        };
+        sim.apply_velocity_bcs(0.0);
+        sim.rebuild_exterior();
+        // Forces at t = 0 (zero increments), the first acceleration and the first step.
+        let (f, dt_min) = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
+        sim.f_ext = f;
+        sim.dt = sim.model.time_step_scale * dt_min;
+        sim.dt_initial = sim.dt;
+        sim.energy.kinetic = sim.kinetic_energy();
+        sim.energy.initial_kinetic = sim.energy.kinetic;
+        Ok(sim)
+    }
+
+    /// One explicit step of size `self.dt`.
+    pub fn step(&mut self) -> Result<(), SolverError> {
+        let dt = self.dt;
+        let t_half = self.time + 0.5 * dt;
+        let t_new = self.time + dt;
+        // 1. Half-step velocity and supports.
+        for (v, a) in self.v.iter_mut().zip(&self.a) {
+            *v = [0, 1, 2].map(|d| v[d] + 0.5 * dt * a[d]);
+        }
+        self.apply_velocity_bcs(t_half);
+        // 2. New positions.
+        let x_old = self.x.clone();
+        for (x, v) in self.x.iter_mut().zip(&self.v) {
+            *x = [0, 1, 2].map(|d| x[d] + dt * v[d]);
+        }
+        // 3. Forces at t(n+1): elements (internal + hourglass) and external.
+        let f_ext_old = std::mem::take(&mut self.f_ext);
+        let (f_ext_new, dt_min) = self.forces(dt)?;
+        // 4. Work of external forces over the step, trapezoidal: sum dx . (f_n + f_n+1)/2.
+        self.f_ext = f_ext_new;
+        self.time = t_new;
+        // 5. Full-step velocity.
+        for (v, a) in self.v.iter_mut().zip(&self.a) {
+            *v = [0, 1, 2].map(|d| v[d] + 0.5 * dt * a[d]);
+        }
+        self.apply_velocity_bcs(t_new);
+        let mut work = 0.0;
+        for n in 0..self.x.len() {
+            for d in 0..3 {
+                work += (self.x[n][d] - x_old[n][d]) * 0.5 * (f_ext_old[n][d] + self.f_ext[n][d]);
+            }
+        }
+        self.energy.external_work += work;
+        self.steps += 1;
+        self.update_energies();
+        self.dt = self.model.time_step_scale * dt_min;
+        self.check()?;
+        Ok(())
+    }
+
+    /// Element forces, external forces and accelerations at the current x and (half-step) v.
+    /// Returns the external force per node (reactions of supports included) and min dt_e.
+    fn forces(&mut self, dt: f64) -> Result<(Vec<Vec3>, f64), SolverError> {
+        let (dt_min, inverted, failed) = self.element_pass(dt);
+        if let Some((element, volume)) = inverted {
+            return Err(SolverError::InvertedElement { element, volume, time: self.time + dt });
+        }
+        if failed > 0 {
+            self.erode_failed();
+        }
+        if self.elements.iter().all(|e| !e.alive) {
+            return Err(SolverError::NoLiveElements { time: self.time + dt });
+        }
+        let t = self.time + dt;
+        let n_nodes = self.x.len();
+        let (inc, ef, eb) = (&self.incidence, &self.element_force, &self.element_buoyancy);
+        // Nodal sums of element forces in element order.
+        let mut f_int = vec![[0.0; 3]; n_nodes];
+        let mut f_ext = vec![[0.0; 3]; n_nodes];
+        self.pool.install(|| {
+            f_int.par_iter_mut().zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, (fi, fe))| {
+                for &slot in &inc.slots[inc.offsets[n] as usize..inc.offsets[n + 1] as usize] {
+                    let (e, k) = ((slot / 8) as usize, (slot % 8) as usize);
+                    for d in 0..3 {
+                        fi[d] += ef[e][k][d];
+                    }
+                    fe[2] += eb[e];
+                }
+            })
+        });
+        // Gravity, nodal loads, water drag.
+        for n in 0..n_nodes {
+            for d in 0..3 {
+                f_ext[n][d] += self.mass[n] * self.model.gravity[d];
+            }
+        }
+        for load in &self.model.loads {
+            let s = load.factor(t);
+            for &n in &load.nodes {
+                for d in 0..3 {
+                    f_ext[n as usize][d] += s * load.force_per_node[d];
+                }
+            }
+        }
+        if let Some(water) = &self.model.water {
+            for face in &self.exterior {
+                water.add_face_drag(face, &self.x, &self.v, &mut f_ext);
+            }
+        }
+        if self.model.mass_damping > 0.0 {
+            let alpha = self.model.mass_damping;
+            for n in 0..n_nodes {
+                for d in 0..3 {
+                    f_ext[n][d] -= alpha * self.mass[n] * self.v[n][d];
+                }
+            }
+        }
+        // Accelerations; on prescribed components the support supplies the reaction.
+        self.reactions.iter_mut().for_each(|r| *r = [0.0; 3]);
+        for n in 0..n_nodes {
+            for d in 0..3 {
+                let f = f_ext[n][d] + f_int[n][d];
+                match self.prescribed[n][d] {
+                    FREE => self.a[n][d] = f / self.mass[n],
+                    b => {
+                        let bc = &self.model.velocity_bcs[b as usize];
+                        let a = bc.velocity[d] * bc.factor_rate(t);
+                        let reaction = self.mass[n] * a - f;
+                        self.a[n][d] = a;
+                        self.reactions[b as usize][d] += reaction;
+                        f_ext[n][d] += reaction;
+                    }
+                }
+            }
+        }
+        Ok((f_ext, dt_min))
+    }
+
+    /// The parallel element loop. Returns (min dt_e, first inverted element, number failed).
+    fn element_pass(&mut self, dt: f64) -> (f64, Option<(usize, f64)>, usize) {
+        let (x, v, mesh) = (&self.x, &self.v, &self.model.mesh);
+        let kernel = self.model.kernel;
+        let water = self.model.water;
+        let elements = &mut self.elements;
+        let forces = &mut self.element_force;
+        let buoyancy = &mut self.element_buoyancy;
+        let events = &mut self.element_event;
+        let material = self.model.material;
+        self.pool.install(|| match material {
+            MaterialModel::Elastic(m) => element_loop(&m, &kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events),
+            MaterialModel::ElasticPlasticFailure(m) => {
+                element_loop(&m, &kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events)
+            }
+        })
+    }
+
+    /// Removes failed elements: their energy moves to `eroded`, their mass stays on the nodes,
+    /// and faces they shared with a live neighbour become exterior.
+    fn erode_failed(&mut self) {
+        let mut any = false;
+        for e in 0..self.elements.len() {
+            if self.element_event[e] == EVENT_FAILED {
+                self.element_event[e] = EVENT_NONE;
+                if !self.elements[e].alive {
+                    self.eroded_count += 1;
+                    any = true;
+                }
+            }
+        }
+        if any {
+            self.rebuild_exterior();
+        }
+    }
+
+    fn rebuild_exterior(&mut self) {
+        let alive = |e: u32| e != NO_ELEMENT && self.elements[e as usize].alive;
+        self.exterior = self
+            .faces
+            .iter()
+            .filter_map(|f| match (alive(f.elements[0]), alive(f.elements[1])) {
+                (true, false) => Some(*f),
+                (false, true) => {
+                    let n = f.nodes;
+                    Some(Face { nodes: [n[0], n[3], n[2], n[1]], elements: [f.elements[1], f.elements[0]] })
+                }
+                _ => None,
+            })
+            .collect();
+    }
+
+    /// Faces of the live surface (outward for their live element).
+    pub fn exterior_faces(&self) -> &[Face] {
+        &self.exterior
+    }
+    /// Face ids of an element.
+    pub fn faces_of(&self, element: usize) -> [u32; 6] {
+        self.element_faces[element]
+    }
+
+    fn apply_velocity_bcs(&mut self, t: f64) {
+        for bc in &self.model.velocity_bcs {
+            let s = bc.factor(t);
+            for &n in &bc.nodes {
+                for d in 0..3 {
+                    if bc.components[d] {
+                        self.v[n as usize][d] = s * bc.velocity[d];
+                    }
+                }
+            }
+        }
+    }
+
+    pub fn kinetic_energy(&self) -> f64 {
+        self.v.iter().zip(&self.mass).map(|(v, m)| 0.5 * m * hex8::dot(*v, *v)).sum()
+    }
+
+    fn update_energies(&mut self) {
+        self.energy.kinetic = self.kinetic_energy();
+        let (mut int, mut hg, mut eroded) = (0.0, 0.0, 0.0);
+        for e in &self.elements {
+            if e.alive {
+                int += e.internal_energy;
+                hg += e.hourglass_energy;
+            } else {
+                eroded += e.internal_energy + e.hourglass_energy;
+            }
+        }
+        self.energy.internal = int;
+        self.energy.hourglass = hg;
+        self.energy.eroded = eroded;
+    }
+
+    /// The numerical watchdog.
+    fn check(&self) -> Result<(), SolverError> {
+        if !self.energy.kinetic.is_finite() || !self.dt.is_finite() {
+            let node = (0..self.x.len())
+                .find(|&n| !(self.x[n].iter().chain(&self.v[n]).all(|a| a.is_finite())))
+                .unwrap_or(0);
+            return Err(SolverError::NotFinite { node, time: self.time });
+        }
+        if self.dt < self.watchdog.min_dt_fraction * self.dt_initial {
+            return Err(SolverError::TimeStepCollapse { dt: self.dt, dt0: self.dt_initial, time: self.time });
+        }
+        let error = self.energy.error();
+        if self.steps > 100 && error > self.watchdog.max_energy_error {
+            return Err(SolverError::EnergyError { error, limit: self.watchdog.max_energy_error, time: self.time });
+        }
+        Ok(())
+    }
+
+    /// Displacement of every node from the initial mesh.
+    pub fn displacement(&self) -> Vec<Vec3> {
+        self.x.iter().zip(&self.model.mesh.coords).map(|(x, x0)| hex8::sub(*x, *x0)).collect()
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn element_loop<M: Material>(
+    mat: &M,
+    kernel: &element::KernelParams,
+    water: Option<&crate::fe::water::Water>,
+    mesh: &crate::fe::mesh::Mesh,
+    x: &[Vec3],
+    v: &[Vec3],
+    dt: f64,
+    elements: &mut [ElementState],
+    forces: &mut [[Vec3; 8]],
+    buoyancy: &mut [f64],
+    events: &mut [u8],
+) -> (f64, Option<(usize, f64)>, usize) {
+    const CHUNK: usize = 256;
+    elements
+        .par_chunks_mut(CHUNK)
+        .zip(forces.par_chunks_mut(CHUNK))
+        .zip(buoyancy.par_chunks_mut(CHUNK))
+        .zip(events.par_chunks_mut(CHUNK))
+        .enumerate()
+        .map(|(c, (((els, fs), bs), evs))| {
+            let mut dt_min = f64::INFINITY;
+            let mut inverted = None;
+            let mut failed = 0;
+            for (i, (((st, f), b), ev)) in els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut()).enumerate() {
+                let e = c * CHUNK + i;
+                let hex = &mesh.hexes[e];
+                let xe: [Vec3; 8] = std::array::from_fn(|k| x[hex[k] as usize]);
+                let ve: [Vec3; 8] = std::array::from_fn(|k| v[hex[k] as usize]);
+                let (dt_e, event) = element::step(mat, kernel, &xe, &ve, dt, st, f);
+                *b = match water {
+                    Some(w) if st.alive => w.nodal_buoyancy(&xe, st.volume),
+                    _ => 0.0,
+                };
+                dt_min = dt_min.min(dt_e);
+                match event {
+                    Event::None => {}
+                    Event::Failed => {
+                        failed += 1;
+                        *ev = EVENT_FAILED;
+                    }
+                    Event::Inverted(vol) => {
+                        if inverted.is_none() {
+                            inverted = Some((e, vol));
+                        }
+                    }
+                }
+            }
+            (dt_min, inverted, failed)
+        })
+        .reduce(
+            || (f64::INFINITY, None, 0),
+            |a, b| (a.0.min(b.0), first_by_index(a.1, b.1), a.2 + b.2),
+        )
+}
+
+fn first_by_index(a: Option<(usize, f64)>, b: Option<(usize, f64)>) -> Option<(usize, f64)> {
+    match (a, b) {
+        (Some(p), Some(q)) => Some(if p.0 <= q.0 { p } else { q }),
+        (p, None) => p,
+        (None, q) => q,
+    }
+}

@@ -1,0 +1,2 @@
+//! shipice: ship-ice interaction by explicit finite elements and semi-empirical models.
+pub mod fe;
