@@ -1,2 +1,8 @@
 //! shipice: ship-ice interaction by explicit finite elements and semi-empirical models.
+//!
+//! Rooms: `case` (case files), `fe` (explicit FE mode), `io` (results files), `bench`
+//! (throughput harness).
+pub mod bench;
+pub mod case;
 pub mod fe;
+pub mod io;

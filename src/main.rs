@@ -1,1 +1,139 @@
-fn main(){}
+//! The `shipice` command line: run a case, check a case, benchmark the FE step.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use shipice::case::{self, Mode};
+
+#[derive(Parser)]
+#[command(name = "shipice", version, about = "Ship-ice interaction: explicit FE and semi-empirical icebreaking models")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a case (without CASE: the embedded default case).
+    Run {
+        case: Option<PathBuf>,
+        /// Output directory (default: out/<case name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Override a case key: --set ice.thickness=0.77 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+        /// No progress line.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Validate a case file (with overrides) without running it.
+    Check {
+        case: PathBuf,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+    },
+    /// Time the solver.
+    Bench {
+        #[command(subcommand)]
+        what: BenchWhat,
+    },
+}
+
+#[derive(Subcommand)]
+enum BenchWhat {
+    /// FE step throughput on an elastic-plastic ice block.
+    Fe {
+        #[arg(long, default_value_t = 27_000)]
+        elements: usize,
+        #[arg(long, default_value_t = 200)]
+        steps: u64,
+        /// Threads (0 = all cores).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Exit status of a run stopped by the numerical watchdog (partial results kept).
+const EXIT_NUMERICAL: u8 = 3;
+
+fn main() -> ExitCode {
+    match Cli::parse().command {
+        Command::Run { case, out, overrides, quiet } => run(case, out, overrides, quiet),
+        Command::Check { case, overrides } => match case::load(Some(&case), &overrides) {
+            Ok(loaded) => {
+                println!("{}: ok ({} mode)", loaded.source_name, mode_name(loaded.case.mode));
+                ExitCode::SUCCESS
+            }
+            Err(e) => fail(&e),
+        },
+        Command::Bench { what: BenchWhat::Fe { elements, steps, threads, json } } => {
+            match shipice::bench::run_fe(elements, steps, threads) {
+                Ok(r) if json => {
+                    println!("{}", serde_json::to_string(&r).unwrap_or_default());
+                    ExitCode::SUCCESS
+                }
+                Ok(r) => {
+                    println!(
+                        "fe step: {} elements, {} steps, {} threads: {:.3e} element-cycles/s ({:.0} ns per element-cycle, {:.2} s)",
+                        r.elements, r.steps, r.threads, r.element_cycles_per_s, r.ns_per_element_cycle, r.wall_time_s
+                    );
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(&e),
+            }
+        }
+    }
+}
+
+fn mode_name(m: Mode) -> &'static str {
+    match m {
+        Mode::Fe => "fe",
+        Mode::Reduced => "reduced",
+    }
+}
+
+fn fail(e: &dyn std::fmt::Display) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::FAILURE
+}
+
+fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, overrides: Vec<String>, quiet: bool) -> ExitCode {
+    let loaded = match case::load(case_path.as_deref(), &overrides) {
+        Ok(l) => l,
+        Err(e) => return fail(&e),
+    };
+    let out = out.unwrap_or_else(|| {
+        let stem = case_path
+            .as_ref()
+            .and_then(|p| p.file_stem())
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "default".into());
+        PathBuf::from("out").join(stem)
+    });
+    if loaded.case.mode == Mode::Reduced {
+        return fail(&"mode = \"reduced\" is not available in this version (issue 3); use mode = \"fe\"");
+    }
+    println!("shipice {}: {} -> {}", env!("CARGO_PKG_VERSION"), loaded.source_name, out.display());
+    println!("  {}", loaded.case.title);
+    match shipice::fe::run::run(&loaded, &out, !quiet) {
+        Ok(s) => {
+            println!(
+                "  completed: {} steps, {:.4} s simulated in {:.2} s wall, {} of {} elements eroded, energy error {:.3} %",
+                s["steps"], s["simulated_time_s"].as_f64().unwrap_or(0.0), s["wall_time_s"].as_f64().unwrap_or(0.0),
+                s["eroded_elements"], s["elements"], 100.0 * s["energy_error"].as_f64().unwrap_or(0.0)
+            );
+            println!("  results: {0}/results.h5, {0}/results.xdmf, {0}/summary.json", out.display());
+            ExitCode::SUCCESS
+        }
+        Err(e @ shipice::fe::run::RunError::Numerical(_)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(EXIT_NUMERICAL)
+        }
+        Err(e) => fail(&e),
+    }
+}

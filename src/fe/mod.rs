@@ -7,3 +7,6 @@ pub mod mesh;
 pub mod model;
 pub mod solver;
 pub mod water;
+pub mod recorder;
+pub mod run;
+pub mod scenario;

@@ -1,0 +1,350 @@
+//! Typed case: every key, its SI unit and its default.
+//!
+//! Defaults: `ice` = Aalto ice-tank test 301 of MT Uikku at full scale (Hu & Zhou 2016,
+//! Table 3; shared/reference/data/uikku_level_ice.csv) unless noted; `fe.material` = seed 002
+//! Table 3 (LS-DYNA *MAT_013); numerical controls = LS-DYNA/OpenRadioss defaults.
+//! Allowed ranges are checked in `validate.rs` and listed in docs/case-reference.md.
+
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// A whole case file.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Case {
+    pub mode: Mode,
+    pub title: String,
+    pub ice: Ice,
+    pub ship: Ship,
+    pub channel: Channel,
+    pub water: Water,
+    pub run: Run,
+    pub fe: Fe,
+}
+
+/// Which model runs the case.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    /// Explicit finite elements for the ice.
+    #[default]
+    Fe,
+    /// Semi-empirical (reduced) icebreaking model.
+    Reduced,
+}
+
+/// Level ice properties.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Ice {
+    /// Ice thickness h, m (test 301: 1.04).
+    pub thickness: f64,
+    /// Ice density, kg/m^3 (seed 002 Table 3).
+    pub density: f64,
+    /// Flexural strength sigma_f, Pa (test 301: 540 kPa).
+    pub flexural_strength: f64,
+    /// Compressive (crushing) strength sigma_c, Pa (test 301: 2477 kPa).
+    pub crushing_strength: f64,
+    /// Elastic modulus of the ice sheet E, Pa (test 301: 1474 MPa).
+    pub elastic_modulus: f64,
+    /// Poisson's ratio, - (customary sea-ice value).
+    pub poisson_ratio: f64,
+    /// Hull-ice Coulomb friction coefficient, - (seed 002 Table 5).
+    pub friction: f64,
+}
+
+impl Default for Ice {
+    fn default() -> Self {
+        Self {
+            thickness: 1.04,
+            density: 910.0,
+            flexural_strength: 540e3,
+            crushing_strength: 2.477e6,
+            elastic_modulus: 1.474e9,
+            poisson_ratio: 0.3,
+            friction: 0.1,
+        }
+    }
+}
+
+/// The ship.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Ship {
+    /// Ship speed, m/s (test 301 towing speed: 0.2).
+    pub speed: f64,
+    /// Hull surface mesh (STL or OBJ), relative to the case file's directory.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hull_file: Option<PathBuf>,
+}
+
+impl Default for Ship {
+    fn default() -> Self {
+        Self {
+            speed: 0.2,
+            hull_file: None,
+        }
+    }
+}
+
+/// Pre-broken channel.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Channel {
+    /// gamma = channel width / ship breadth, -; 0 = level ice (test 301 is level ice).
+    pub width_ratio: f64,
+}
+
+/// Water.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Water {
+    /// Water density, kg/m^3 (sea water).
+    pub density: f64,
+    /// z of the still-water surface, m.
+    pub level: f64,
+    /// Pressure-drag coefficient on submerged exterior ice faces, -.
+    pub drag_coefficient: f64,
+}
+
+impl Default for Water {
+    fn default() -> Self {
+        Self {
+            density: 1025.0,
+            level: 0.0,
+            drag_coefficient: 1.0,
+        }
+    }
+}
+
+/// Time span and output of a run.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Run {
+    /// Simulated time, s.
+    pub end_time: f64,
+    /// Interval between field frames, s.
+    pub output_interval: f64,
+    /// Interval between time-history rows, s; 0 = every step.
+    pub history_interval: f64,
+    /// Gravitational acceleration, m/s^2.
+    pub gravity: f64,
+    /// Worker threads; 0 = all cores.
+    pub threads: usize,
+}
+
+impl Default for Run {
+    fn default() -> Self {
+        Self {
+            end_time: 0.4,
+            output_interval: 0.02,
+            history_interval: 0.0,
+            gravity: 9.81,
+            threads: 0,
+        }
+    }
+}
+
+/// Explicit finite-element controls.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Fe {
+    pub scenario: Scenario,
+    /// Target element edge length in the plane of the ice, m.
+    pub element_size: f64,
+    /// Elements through the ice thickness.
+    pub layers: usize,
+    /// Courant time-step scale factor, - (LS-DYNA TSSFAC / Radioss /DT default 0.9).
+    pub time_step_scale: f64,
+    pub erosion: Erosion,
+    pub hourglass: Hourglass,
+    pub bulk_viscosity: BulkViscosity,
+    pub material: FeMaterial,
+    pub plate: PlateScenario,
+    /// Largest relative energy-balance error before the run stops with a diagnosis, -.
+    pub max_energy_error: f64,
+}
+
+impl Default for Fe {
+    fn default() -> Self {
+        Self {
+            scenario: Scenario::default(),
+            element_size: 0.5,
+            layers: 2,
+            time_step_scale: 0.9,
+            erosion: Erosion::default(),
+            hourglass: Hourglass::default(),
+            bulk_viscosity: BulkViscosity::default(),
+            material: FeMaterial::default(),
+            plate: PlateScenario::default(),
+            max_energy_error: 0.05,
+        }
+    }
+}
+
+/// Which FE problem is built.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Scenario {
+    /// Floating ice plate, clamped at x = 0, pushed down at its free end (see `PlateScenario`).
+    #[default]
+    PlateBending,
+    /// A block of ice.
+    Block,
+}
+
+/// What happens to a failed element.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Erosion {
+    /// Deleted; its mass stays on its nodes (LS-DYNA *MAT_013 REM = 0).
+    #[default]
+    Erode,
+    /// Kept, carrying only compression (no tension, no deviatoric stress).
+    Fluid,
+}
+
+/// Hourglass control of the one-point hexahedron.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Hourglass {
+    pub form: HourglassForm,
+    /// Hourglass coefficient QH, - (LS-DYNA/OpenRadioss default 0.1).
+    pub coefficient: f64,
+}
+
+impl Default for Hourglass {
+    fn default() -> Self {
+        Self {
+            form: HourglassForm::default(),
+            coefficient: 0.1,
+        }
+    }
+}
+
+/// Hourglass force form.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum HourglassForm {
+    /// Flanagan-Belytschko viscous form.
+    #[default]
+    Viscous,
+    /// Flanagan-Belytschko stiffness form.
+    Stiffness,
+}
+
+/// Bulk viscosity q = rho l (Q1^2 l trD^2 - Q2 c trD) for trD < 0, l = V^(1/3).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct BulkViscosity {
+    /// Q1, - (LS-DYNA default 1.5).
+    pub quadratic: f64,
+    /// Q2, - (LS-DYNA default 0.06).
+    pub linear: f64,
+}
+
+impl Default for BulkViscosity {
+    fn default() -> Self {
+        Self {
+            quadratic: 1.5,
+            linear: 0.06,
+        }
+    }
+}
+
+/// Ice material of the FE model (seed 002 Table 3, LS-DYNA *MAT_013).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct FeMaterial {
+    pub model: MaterialModel,
+    /// Density, kg/m^3; `None` = use `ice.density`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub density: Option<f64>,
+    /// Shear modulus G, Pa.
+    pub shear_modulus: f64,
+    /// Bulk modulus K, Pa.
+    pub bulk_modulus: f64,
+    /// Initial yield stress sigma_y0, Pa.
+    pub yield_stress: f64,
+    /// Plastic hardening modulus E_p, Pa: sigma_y = sigma_y0 + E_p eps_p.
+    pub hardening_modulus: f64,
+    /// Effective plastic strain at failure, -.
+    pub failure_strain: f64,
+    /// Failure (cut-off) pressure, Pa, <= 0; pressure is positive in compression.
+    pub cutoff_pressure: f64,
+}
+
+impl Default for FeMaterial {
+    fn default() -> Self {
+        Self {
+            model: MaterialModel::default(),
+            density: None,
+            shear_modulus: 2.2e9,
+            bulk_modulus: 5.26e9,
+            yield_stress: 2.12e6,
+            hardening_modulus: 0.0,
+            failure_strain: 0.35,
+            cutoff_pressure: -4.0e6,
+        }
+    }
+}
+
+impl FeMaterial {
+    /// Young's modulus E = 9KG/(3K+G), Pa (5.79 GPa for the defaults).
+    pub fn youngs_modulus(&self) -> f64 {
+        let (k, g) = (self.bulk_modulus, self.shear_modulus);
+        9.0 * k * g / (3.0 * k + g)
+    }
+
+    /// Poisson's ratio nu = (3K-2G)/(6K+2G), - (0.3165 for the defaults).
+    pub fn poisson_ratio(&self) -> f64 {
+        let (k, g) = (self.bulk_modulus, self.shear_modulus);
+        (3.0 * k - 2.0 * g) / (6.0 * k + 2.0 * g)
+    }
+}
+
+/// Constitutive model of the FE ice.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum MaterialModel {
+    /// Isotropic elastic-plastic with failure (*MAT_013).
+    #[default]
+    ElasticPlasticFailure,
+    /// Linear elastic, never fails.
+    Elastic,
+}
+
+/// The default FE demo: a floating ice plate, clamped at x = 0, pushed down at its free end.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlateScenario {
+    /// Plate length along x, m.
+    pub length: f64,
+    /// Plate width along y, m.
+    pub width: f64,
+    /// Fix all nodes at x = 0.
+    pub clamp_root: bool,
+    /// Prescribed downward speed of the top nodes within `push_length` of the free end, m/s.
+    pub push_speed: f64,
+    /// Length of the pushed strip at the free end, m.
+    pub push_length: f64,
+}
+
+impl Default for PlateScenario {
+    fn default() -> Self {
+        Self {
+            length: 12.0,
+            width: 2.0,
+            clamp_root: true,
+            push_speed: 0.5,
+            push_length: 0.5,
+        }
+    }
+}
+
+impl Case {
+    /// Density of the FE ice, kg/m^3: `fe.material.density`, else `ice.density`.
+    pub fn ice_density_fe(&self) -> f64 {
+        self.fe.material.density.unwrap_or(self.ice.density)
+    }
+}

@@ -1,0 +1,122 @@
+//! Time histories and field frames of an FE run, kept in memory and written whole to
+//! results.h5 (atomically, so the file on disk is always complete) with an XDMF index for
+//! ParaView. Layout (docs/results-layout.md):
+//!   /case                   attrs: toml (resolved case), version
+//!   /time_history/columns   attr `names`: comma-separated; dataset `data` [rows, columns]
+//!   /mesh/coordinates       [nodes, 3] initial; /mesh/hexahedra [elements, 8] i64, 0-based
+//!   /frames/NNNN/           attr time; displacement, velocity [nodes, 3]; alive (u8),
+//!                           plastic_strain, pressure, von_mises [elements]
+
+use std::path::{Path, PathBuf};
+
+use crate::fe::material::von_mises;
+use crate::fe::solver::Simulation;
+use crate::io::{self, Attr, Dataset, Group, IoError, XdmfFrame};
+
+pub struct Recorder {
+    pub columns: Vec<String>,
+    rows: Vec<f64>,
+    root: Group,
+    frames: Vec<XdmfFrame>,
+    dir: PathBuf,
+}
+
+const NODE_FIELDS: [(&str, usize); 2] = [("displacement", 3), ("velocity", 3)];
+const CELL_FIELDS: [(&str, usize); 4] = [("alive", 1), ("plastic_strain", 1), ("pressure", 1), ("von_mises", 1)];
+
+impl Recorder {
+    pub fn new(sim: &Simulation, dir: &Path, case_toml: &str) -> Result<Recorder, IoError> {
+        let mut columns: Vec<String> = [
+            "time", "dt", "kinetic_energy", "internal_energy", "hourglass_energy", "eroded_energy",
+            "external_work", "energy_error", "eroded_elements",
+        ]
+        .map(String::from)
+        .to_vec();
+        for bc in &sim.model.velocity_bcs {
+            for c in ["x", "y", "z"] {
+                columns.push(format!("reaction_{}_{c}", bc.name));
+            }
+        }
+        let mut root = Group::default();
+        let case = root.group_mut("case");
+        case.set_attr("toml", Attr::Str(case_toml.to_string()));
+        case.set_attr("version", Attr::Str(env!("CARGO_PKG_VERSION").to_string()));
+        let mesh = &sim.model.mesh;
+        let coords: Vec<f64> = mesh.coords.iter().flatten().copied().collect();
+        let hexes: Vec<i64> = mesh.hexes.iter().flatten().map(|&n| n as i64).collect();
+        let g = root.group_mut("mesh");
+        g.put("coordinates", Dataset::f64(&[mesh.n_nodes(), 3], coords)?);
+        g.put("hexahedra", Dataset::i64(&[mesh.n_elements(), 8], hexes)?);
+        Ok(Recorder { columns, rows: Vec::new(), root, frames: Vec::new(), dir: dir.to_path_buf() })
+    }
+
+    pub fn record_history(&mut self, sim: &Simulation) {
+        let e = &sim.energy;
+        self.rows.extend_from_slice(&[
+            sim.time,
+            sim.dt,
+            e.kinetic,
+            e.internal,
+            e.hourglass,
+            e.eroded,
+            e.external_work,
+            e.error(),
+            sim.eroded_count as f64,
+        ]);
+        for r in &sim.reactions {
+            self.rows.extend_from_slice(r);
+        }
+    }
+
+    /// Column `name` of the time history.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let c = self.columns.iter().position(|n| n == name)?;
+        Some(self.rows.chunks(self.columns.len()).map(|r| r[c]).collect())
+    }
+
+    pub fn record_frame(&mut self, sim: &Simulation) -> Result<(), IoError> {
+        let name = format!("frames/{:04}", self.frames.len());
+        let n_nodes = sim.x.len();
+        let n_el = sim.elements.len();
+        let g = self.root.group_mut(&name);
+        g.set_attr("time", Attr::F64(sim.time));
+        g.put("displacement", Dataset::f64(&[n_nodes, 3], sim.displacement().into_iter().flatten().collect())?);
+        g.put("velocity", Dataset::f64(&[n_nodes, 3], sim.v.iter().flatten().copied().collect())?);
+        let els = &sim.elements;
+        g.put("alive", Dataset::u8(&[n_el], els.iter().map(|e| e.alive as u8).collect())?);
+        g.put("plastic_strain", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.plastic_strain).collect())?);
+        g.put("pressure", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.pressure).collect())?);
+        g.put("von_mises", Dataset::f64(&[n_el], els.iter().map(|e| von_mises(&e.mp.deviator)).collect())?);
+        self.frames.push(XdmfFrame {
+            time: sim.time,
+            h5_group: name,
+            node_fields: NODE_FIELDS.iter().map(|(n, c)| (n.to_string(), *c)).collect(),
+            cell_fields: CELL_FIELDS.iter().map(|(n, c)| (n.to_string(), *c)).collect(),
+        });
+        Ok(())
+    }
+
+    /// Writes results.h5 and results.xdmf as they stand.
+    pub fn write(&mut self, sim: &Simulation) -> Result<(), IoError> {
+        let n_rows = self.rows.len() / self.columns.len();
+        let th = self.root.group_mut("time_history");
+        th.set_attr("columns", Attr::Str(self.columns.join(",")));
+        th.put("data", Dataset::f64(&[n_rows, self.columns.len()], self.rows.clone())?);
+        let writer = io::default_writer();
+        io::write_atomic(writer.as_ref(), &self.dir.join("results.h5"), &self.root)?;
+        let mesh = &sim.model.mesh;
+        io::write_xdmf(
+            &self.dir.join("results.xdmf"),
+            "results.h5",
+            mesh.n_nodes(),
+            mesh.n_elements(),
+            "mesh/coordinates",
+            "mesh/hexahedra",
+            &self.frames,
+        )
+    }
+
+    pub fn n_frames(&self) -> usize {
+        self.frames.len()
+    }
+}

@@ -1,0 +1,110 @@
+//! Builds an FE model from a case file.
+//!
+//! `plate_bending` (the embedded default case): a floating ice plate `fe.plate.length` x
+//! `fe.plate.width` x `ice.thickness`, at its floating draught rho_i h / rho_w, clamped at
+//! x = 0 (`clamp_root`), and pushed down at `push_speed` over the last `push_length` of its
+//! top surface: a bow pressing on a cantilevered ice edge. Gravity and the buoyancy foundation
+//! act; the ice is the seed 002 Table 3 material unless the case says otherwise.
+//! `block`: the same ice body without water, its bottom fixed and its whole top pressed down at
+//! `push_speed` (uniaxial compression between rigid platens: yield, crushing and erosion).
+
+use crate::case::{Case, Erosion, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, Scenario};
+use crate::fe::element::{HourglassForm, KernelParams};
+use crate::fe::material::{Elastic, ElasticPlasticFailure};
+use crate::fe::mesh::{block, MeshError};
+use crate::fe::model::{MaterialModel, Model, VelocityBc};
+use crate::fe::water::Water;
+
+/// Time over which the prescribed push speed ramps up from rest, s.
+pub const PUSH_RAMP_TIME: f64 = 0.02;
+
+pub fn material(case: &Case) -> MaterialModel {
+    let m = &case.fe.material;
+    match m.model {
+        CaseMaterial::Elastic => MaterialModel::Elastic(Elastic { bulk: m.bulk_modulus, shear: m.shear_modulus }),
+        CaseMaterial::ElasticPlasticFailure => MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure {
+            bulk: m.bulk_modulus,
+            shear: m.shear_modulus,
+            yield_stress: m.yield_stress,
+            hardening: m.hardening_modulus,
+            failure_strain: m.failure_strain,
+            cutoff_pressure: m.cutoff_pressure,
+        }),
+    }
+}
+
+pub fn kernel(case: &Case) -> KernelParams {
+    let fe = &case.fe;
+    KernelParams {
+        hourglass: match fe.hourglass.form {
+            CaseHourglass::Viscous => HourglassForm::Viscous,
+            CaseHourglass::Stiffness => HourglassForm::Stiffness,
+        },
+        hourglass_coefficient: fe.hourglass.coefficient,
+        q_quadratic: fe.bulk_viscosity.quadratic,
+        q_linear: fe.bulk_viscosity.linear,
+        erode_failed: fe.erosion == Erosion::Erode,
+    }
+}
+
+fn divisions(length: f64, element_size: f64) -> usize {
+    ((length / element_size).round() as usize).max(1)
+}
+
+pub fn build(case: &Case) -> Result<Model, MeshError> {
+    let plate = &case.fe.plate;
+    let h = case.ice.thickness;
+    let rho_i = case.ice_density_fe();
+    let floating = case.fe.scenario == Scenario::PlateBending;
+    let z_bottom = if floating { case.water.level - rho_i / case.water.density * h } else { 0.0 };
+    let n = [
+        divisions(plate.length, case.fe.element_size),
+        divisions(plate.width, case.fe.element_size),
+        case.fe.layers,
+    ];
+    let mut mesh = block([0.0, -0.5 * plate.width, z_bottom], [plate.length, plate.width, h], n)?;
+    let tol = 1e-6 * case.fe.element_size;
+    let top = z_bottom + h;
+    let mut velocity_bcs = Vec::new();
+    let pushed = if floating {
+        let start = plate.length - plate.push_length;
+        mesh.nodes_where(|p| (p[2] - top).abs() < tol && p[0] >= start - tol)
+    } else {
+        mesh.nodes_where(|p| (p[2] - top).abs() < tol)
+    };
+    let supported = if floating {
+        if plate.clamp_root { mesh.nodes_where(|p| p[0].abs() < tol) } else { Vec::new() }
+    } else {
+        mesh.nodes_where(|p| (p[2] - z_bottom).abs() < tol)
+    };
+    if !supported.is_empty() {
+        mesh.node_sets.insert("support".into(), supported.clone());
+        velocity_bcs.push(VelocityBc::fixed("support", supported));
+    }
+    mesh.node_sets.insert("pushed".into(), pushed.clone());
+    velocity_bcs.push(VelocityBc {
+        name: "pushed".into(),
+        nodes: pushed,
+        components: [false, false, true],
+        velocity: [0.0, 0.0, -plate.push_speed],
+        ramp_time: PUSH_RAMP_TIME,
+    });
+    Ok(Model {
+        mesh,
+        material: material(case),
+        density: rho_i,
+        kernel: kernel(case),
+        time_step_scale: case.fe.time_step_scale,
+        gravity: [0.0, 0.0, -case.run.gravity],
+        water: floating.then_some(Water {
+            density: case.water.density,
+            level: case.water.level,
+            gravity: case.run.gravity,
+            drag_coefficient: case.water.drag_coefficient,
+        }),
+        velocity_bcs,
+        loads: Vec::new(),
+        mass_damping: 0.0,
+        initial_velocity: [0.0; 3],
+    })
+}

@@ -1,0 +1,54 @@
+//! Results output: HDF5 files written whole and atomically from an in-memory
+//! [`Group`] tree, the XDMF file that lets ParaView read them as a time series,
+//! and the JSON run summary.
+//!
+//! * [`tree`]: the in-memory model ([`Group`], [`Dataset`], [`Attr`], [`Data`]);
+//! * [`writer`]: the [`H5Writer`] back ends ([`PureRustWriter`] always,
+//!   `CLibWriter` with the `hdf5` feature), [`default_writer`], [`write_atomic`];
+//! * [`xdmf`]: [`write_xdmf`] for a temporal collection of hexahedral meshes.
+//!
+//! Every file here is written to `<path>.tmp`, fsynced and renamed over
+//! `<path>`, so a file on disk is never half-written.
+
+use std::path::Path;
+
+mod error;
+#[cfg(feature = "hdf5")]
+mod clib;
+mod pure;
+#[cfg(test)]
+mod test_tree;
+pub mod tree;
+pub mod writer;
+pub mod xdmf;
+
+pub use error::IoError;
+pub use tree::*;
+pub use writer::*;
+pub use xdmf::*;
+
+/// Writes `summary` to `path` as pretty-printed JSON (atomically).
+pub fn write_summary(path: &Path, summary: &serde_json::Value) -> Result<(), IoError> {
+    let mut text =
+        serde_json::to_string_pretty(summary).map_err(|e| IoError::caused(path, "cannot encode summary as JSON", e))?;
+    text.push('\n');
+    writer::write_text_atomic(path, &text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_round_trips_as_pretty_json() {
+        let dir = std::env::temp_dir().join(format!("shipice-summary-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("summary.json");
+        let v = serde_json::json!({"case": "level_ice", "steps": 1200, "peak_force_N": [1.5e6, 2.0e5]});
+        write_summary(&path, &v).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(text.contains("\n  \"case\": \"level_ice\""));
+        assert_eq!(serde_json::from_str::<serde_json::Value>(&text).unwrap(), v);
+        assert!(!writer::tmp_path(&path).exists());
+    }
+}
