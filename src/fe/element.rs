@@ -165,7 +165,7 @@ pub fn step<M: Material>(
             -(sig[5] * g[0] + sig[4] * g[1] + sig[2] * g[2]),
         ];
     }
-    hourglass(mat, p, x, v, &grad, inv_v, vol, rho, c, dt, [wx, wy, wz], st, force);
+    hourglass(mat, p, x, v, &grad, inv_v, l_q, rho, c, dt, [wx, wy, wz], st, force);
     (dt_element, event)
 }
 
@@ -194,7 +194,7 @@ fn hourglass<M: Material>(
     v: &[Vec3; 8],
     grad: &[Vec3; 8],
     inv_v: f64,
-    vol: f64,
+    l_q: f64,
     rho: f64,
     c: f64,
     dt: f64,
@@ -205,8 +205,8 @@ fn hourglass<M: Material>(
     if p.hourglass_coefficient == 0.0 {
         return;
     }
-    let viscous = 0.25 * p.hourglass_coefficient * rho * vol.powf(2.0 / 3.0) * c;
-    let stiffness = 0.038 * p.hourglass_coefficient * mat.wave_modulus(&st.mp) * vol.cbrt();
+    let viscous = 0.25 * p.hourglass_coefficient * rho * l_q * l_q * c;
+    let stiffness = 0.038 * p.hourglass_coefficient * mat.wave_modulus(&st.mp) * l_q;
     let mut power = 0.0;
     for (mode, gam) in GAMMA.iter().enumerate() {
         // gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V

@@ -51,7 +51,7 @@ pub fn dot(a: Vec3, b: Vec3) -> f64 {
 
 /// Returns (dV/dx_I for I = 0..8, V). Coordinates are taken relative to the centroid to
 /// keep round-off independent of where the element sits.
-#[inline]
+#[inline(always)]
 pub fn volume_gradient(x: &[Vec3; 8]) -> ([Vec3; 8], f64) {
     let mut c = [0.0; 3];
     for p in x {
@@ -59,18 +59,28 @@ pub fn volume_gradient(x: &[Vec3; 8]) -> ([Vec3; 8], f64) {
     }
     let c = c.map(|s| s * 0.125);
     let p: [Vec3; 8] = std::array::from_fn(|k| sub(x[k], c));
-    let mut grad = [[0.0; 3]; 8];
-    let mut vol = 0.0;
-    for (node, r) in ROTATED.iter().enumerate() {
-        let q = |k: usize| p[r[k]];
-        // dV/dx_0 = (1/12) [p1 x (p4 + p5 - p2 - p3) + p3 x (p2 - p4 - p7) + p4 x (p7 - p5)]
-        let t1 = cross(q(1), sub(add(q(4), q(5)), add(q(2), q(3))));
-        let t2 = cross(q(3), sub(q(2), add(q(4), q(7))));
-        let t3 = cross(q(4), sub(q(7), q(5)));
-        let g = add(add(t1, t2), t3).map(|s| s / 12.0);
-        vol += dot(g, p[node]);
-        grad[node] = g;
+    // dV/dx_0 = (1/12) [p1 x (p4 + p5 - p2 - p3) + p3 x (p2 - p4 - p7) + p4 x (p7 - p5)],
+    // written out for every node with the renumbering of `ROTATED` (unrolled by the macro).
+    macro_rules! node_gradient {
+        ($r:expr) => {{
+            let r = $r;
+            let t1 = cross(p[r[1]], sub(add(p[r[4]], p[r[5]]), add(p[r[2]], p[r[3]])));
+            let t2 = cross(p[r[3]], sub(p[r[2]], add(p[r[4]], p[r[7]])));
+            let t3 = cross(p[r[4]], sub(p[r[7]], p[r[5]]));
+            add(add(t1, t2), t3).map(|s| s * (1.0 / 12.0))
+        }};
     }
+    let grad = [
+        node_gradient!(ROTATED[0]),
+        node_gradient!(ROTATED[1]),
+        node_gradient!(ROTATED[2]),
+        node_gradient!(ROTATED[3]),
+        node_gradient!(ROTATED[4]),
+        node_gradient!(ROTATED[5]),
+        node_gradient!(ROTATED[6]),
+        node_gradient!(ROTATED[7]),
+    ];
+    let vol: f64 = (0..8).map(|k| dot(grad[k], p[k])).sum();
     // Euler's theorem for the homogeneous cubic V: V = (1/3) sum_I x_I . dV/dx_I.
     (grad, vol / 3.0)
 }
@@ -78,13 +88,14 @@ pub fn volume_gradient(x: &[Vec3; 8]) -> ([Vec3; 8], f64) {
 /// Largest face area, for the characteristic length L_e = V / A_max (LS-DYNA solids).
 #[inline]
 pub fn max_face_area(x: &[Vec3; 8]) -> f64 {
-    crate::fe::mesh::HEX_FACES
+    let max_sq = crate::fe::mesh::HEX_FACES
         .iter()
         .map(|f| {
             let n = cross(sub(x[f[2]], x[f[0]]), sub(x[f[3]], x[f[1]]));
-            0.5 * dot(n, n).sqrt()
+            dot(n, n)
         })
-        .fold(0.0, f64::max)
+        .fold(0.0, f64::max);
+    0.5 * max_sq.sqrt()
 }
 
 #[cfg(test)]

@@ -93,12 +93,17 @@ pub struct Simulation {
     element_buoyancy: Vec<f64>,
     element_event: Vec<u8>,
     f_ext: Vec<Vec3>,
+    f_ext_old: Vec<Vec3>,
+    f_int: Vec<Vec3>,
+    reaction: Vec<Vec3>,
     /// Per node and component: index of the prescribing BC, or u32::MAX.
     prescribed: Vec<[u32; 3]>,
     pool: rayon::ThreadPool,
 }
 
 const FREE: u32 = u32::MAX;
+/// Fixed chunk of the ordered parallel sums (independent of the thread count).
+const NODE_CHUNK: usize = 4096;
 const EVENT_NONE: u8 = 0;
 const EVENT_FAILED: u8 = 1;
 
@@ -167,6 +172,9 @@ impl Simulation {
             element_buoyancy: vec![0.0; n_elements],
             element_event: vec![EVENT_NONE; n_elements],
             f_ext: vec![[0.0; 3]; n_nodes],
+            f_ext_old: vec![[0.0; 3]; n_nodes],
+            f_int: vec![[0.0; 3]; n_nodes],
+            reaction: vec![[0.0; 3]; n_nodes],
             prescribed,
             pool,
             model,
@@ -174,8 +182,7 @@ impl Simulation {
         sim.apply_velocity_bcs(0.0);
         sim.rebuild_exterior();
         // Forces at t = 0 (zero increments), the first acceleration and the first step.
-        let (f, dt_min) = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
-        sim.f_ext = f;
+        let dt_min = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
         sim.dt = sim.model.time_step_scale * dt_min;
         sim.dt_initial = sim.dt;
         sim.energy.kinetic = sim.kinetic_energy();
@@ -188,44 +195,65 @@ impl Simulation {
         let dt = self.dt;
         let t_half = self.time + 0.5 * dt;
         let t_new = self.time + dt;
-        // 1. Half-step velocity and supports.
-        for (v, a) in self.v.iter_mut().zip(&self.a) {
-            *v = [0, 1, 2].map(|d| v[d] + 0.5 * dt * a[d]);
-        }
-        self.apply_velocity_bcs(t_half);
-        // 2. New positions.
-        let x_old = self.x.clone();
-        for (x, v) in self.x.iter_mut().zip(&self.v) {
-            *x = [0, 1, 2].map(|d| x[d] + dt * v[d]);
-        }
-        // 3. Forces at t(n+1): elements (internal + hourglass) and external.
-        let f_ext_old = std::mem::take(&mut self.f_ext);
-        let (f_ext_new, dt_min) = self.forces(dt)?;
-        // 4. Work of external forces over the step, trapezoidal: sum dx . (f_n + f_n+1)/2.
-        self.f_ext = f_ext_new;
+        // 1. Half-step velocity (supports prescribe theirs) and new positions.
+        let (bcs, prescribed) = (&self.model.velocity_bcs, &self.prescribed);
+        let (x, v, a) = (&mut self.x, &mut self.v, &self.a);
+        self.pool.install(|| {
+            x.par_iter_mut().zip(v.par_iter_mut()).zip(a.par_iter()).zip(prescribed.par_iter()).for_each(
+                |(((x, v), a), pr)| {
+                    for d in 0..3 {
+                        v[d] = match pr[d] {
+                            FREE => v[d] + 0.5 * dt * a[d],
+                            b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_half),
+                        };
+                        x[d] += dt * v[d];
+                    }
+                },
+            )
+        });
+        // 2. Forces and accelerations at t(n+1).
+        std::mem::swap(&mut self.f_ext, &mut self.f_ext_old);
+        let dt_min = self.forces(dt)?;
         self.time = t_new;
-        // 5. Full-step velocity.
-        for (v, a) in self.v.iter_mut().zip(&self.a) {
-            *v = [0, 1, 2].map(|d| v[d] + 0.5 * dt * a[d]);
+        // 3. External work over the step (trapezoidal, dx = dt v(n+1/2)), full-step velocity,
+        //    kinetic energy; chunked so the sums do not depend on the thread count.
+        let (bcs, prescribed) = (&self.model.velocity_bcs, &self.prescribed);
+        let (v, a, m) = (&mut self.v, &self.a, &self.mass);
+        let (f_old, f_new) = (&self.f_ext_old, &self.f_ext);
+        let partial: Vec<(f64, f64)> = self.pool.install(|| {
+            v.par_chunks_mut(NODE_CHUNK)
+                .enumerate()
+                .map(|(c, vs)| {
+                    let (mut work, mut kinetic) = (0.0, 0.0);
+                    for (i, v) in vs.iter_mut().enumerate() {
+                        let n = c * NODE_CHUNK + i;
+                        for d in 0..3 {
+                            work += dt * v[d] * 0.5 * (f_old[n][d] + f_new[n][d]);
+                            v[d] = match prescribed[n][d] {
+                                FREE => v[d] + 0.5 * dt * a[n][d],
+                                b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_new),
+                            };
+                        }
+                        kinetic += 0.5 * m[n] * hex8::dot(*v, *v);
+                    }
+                    (work, kinetic)
+                })
+                .collect()
+        });
+        for (work, _) in &partial {
+            self.energy.external_work += work;
         }
-        self.apply_velocity_bcs(t_new);
-        let mut work = 0.0;
-        for n in 0..self.x.len() {
-            for d in 0..3 {
-                work += (self.x[n][d] - x_old[n][d]) * 0.5 * (f_ext_old[n][d] + self.f_ext[n][d]);
-            }
-        }
-        self.energy.external_work += work;
+        self.energy.kinetic = partial.iter().map(|p| p.1).sum();
         self.steps += 1;
-        self.update_energies();
+        self.update_element_energies();
         self.dt = self.model.time_step_scale * dt_min;
         self.check()?;
         Ok(())
     }
 
-    /// Element forces, external forces and accelerations at the current x and (half-step) v.
-    /// Returns the external force per node (reactions of supports included) and min dt_e.
-    fn forces(&mut self, dt: f64) -> Result<(Vec<Vec3>, f64), SolverError> {
+    /// Element forces, external forces (support reactions included, in `f_ext`) and
+    /// accelerations at the current x and half-step v. Returns min dt_e.
+    fn forces(&mut self, dt: f64) -> Result<f64, SolverError> {
         let (dt_min, inverted, failed) = self.element_pass(dt);
         if let Some((element, volume)) = inverted {
             return Err(SolverError::InvertedElement { element, volume, time: self.time + dt });
@@ -237,68 +265,70 @@ impl Simulation {
             return Err(SolverError::NoLiveElements { time: self.time + dt });
         }
         let t = self.time + dt;
-        let n_nodes = self.x.len();
+        // Nodal sums of element forces (in element order), buoyancy and gravity.
         let (inc, ef, eb) = (&self.incidence, &self.element_force, &self.element_buoyancy);
-        // Nodal sums of element forces in element order.
-        let mut f_int = vec![[0.0; 3]; n_nodes];
-        let mut f_ext = vec![[0.0; 3]; n_nodes];
+        let (mass, g) = (&self.mass, self.model.gravity);
+        let (f_int, f_ext) = (&mut self.f_int, &mut self.f_ext);
         self.pool.install(|| {
             f_int.par_iter_mut().zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, (fi, fe))| {
+                let (mut sum, mut up) = ([0.0; 3], 0.0);
                 for &slot in &inc.slots[inc.offsets[n] as usize..inc.offsets[n + 1] as usize] {
                     let (e, k) = ((slot / 8) as usize, (slot % 8) as usize);
-                    for d in 0..3 {
-                        fi[d] += ef[e][k][d];
-                    }
-                    fe[2] += eb[e];
+                    sum = hex8::add(sum, ef[e][k]);
+                    up += eb[e];
                 }
+                *fi = sum;
+                *fe = [mass[n] * g[0], mass[n] * g[1], mass[n] * g[2] + up];
             })
         });
-        // Gravity, nodal loads, water drag.
-        for n in 0..n_nodes {
-            for d in 0..3 {
-                f_ext[n][d] += self.mass[n] * self.model.gravity[d];
-            }
-        }
         for load in &self.model.loads {
             let s = load.factor(t);
             for &n in &load.nodes {
                 for d in 0..3 {
-                    f_ext[n as usize][d] += s * load.force_per_node[d];
+                    self.f_ext[n as usize][d] += s * load.force_per_node[d];
                 }
             }
         }
         if let Some(water) = &self.model.water {
             for face in &self.exterior {
-                water.add_face_drag(face, &self.x, &self.v, &mut f_ext);
+                water.add_face_drag(face, &self.x, &self.v, &mut self.f_ext);
             }
         }
-        if self.model.mass_damping > 0.0 {
-            let alpha = self.model.mass_damping;
-            for n in 0..n_nodes {
-                for d in 0..3 {
-                    f_ext[n][d] -= alpha * self.mass[n] * self.v[n][d];
-                }
-            }
-        }
-        // Accelerations; on prescribed components the support supplies the reaction.
-        self.reactions.iter_mut().for_each(|r| *r = [0.0; 3]);
-        for n in 0..n_nodes {
-            for d in 0..3 {
-                let f = f_ext[n][d] + f_int[n][d];
-                match self.prescribed[n][d] {
-                    FREE => self.a[n][d] = f / self.mass[n],
-                    b => {
-                        let bc = &self.model.velocity_bcs[b as usize];
-                        let a = bc.velocity[d] * bc.factor_rate(t);
-                        let reaction = self.mass[n] * a - f;
-                        self.a[n][d] = a;
-                        self.reactions[b as usize][d] += reaction;
-                        f_ext[n][d] += reaction;
+        // Accelerations; on prescribed components the support supplies the reaction, which
+        // counts as an external force.
+        let (bcs, prescribed, alpha) = (&self.model.velocity_bcs, &self.prescribed, self.model.mass_damping);
+        let (v, a, reaction) = (&self.v, &mut self.a, &mut self.reaction);
+        let (f_int, f_ext) = (&self.f_int, &mut self.f_ext);
+        self.pool.install(|| {
+            a.par_iter_mut().zip(f_ext.par_iter_mut()).zip(reaction.par_iter_mut()).enumerate().for_each(
+                |(n, ((a, fe), r))| {
+                    for d in 0..3 {
+                        fe[d] -= alpha * mass[n] * v[n][d];
+                        let f = fe[d] + f_int[n][d];
+                        match prescribed[n][d] {
+                            FREE => {
+                                a[d] = f / mass[n];
+                                r[d] = 0.0;
+                            }
+                            b => {
+                                let bc = &bcs[b as usize];
+                                a[d] = bc.velocity[d] * bc.factor_rate(t);
+                                r[d] = mass[n] * a[d] - f;
+                                fe[d] += r[d];
+                            }
+                        }
                     }
-                }
+                },
+            )
+        });
+        for (b, bc) in self.model.velocity_bcs.iter().enumerate() {
+            let mut total = [0.0; 3];
+            for &n in &bc.nodes {
+                total = hex8::add(total, self.reaction[n as usize]);
             }
+            self.reactions[b] = total;
         }
-        Ok((f_ext, dt_min))
+        Ok(dt_min)
     }
 
     /// The parallel element loop. Returns (min dt_e, first inverted element, number failed).
@@ -379,20 +409,27 @@ impl Simulation {
         self.v.iter().zip(&self.mass).map(|(v, m)| 0.5 * m * hex8::dot(*v, *v)).sum()
     }
 
-    fn update_energies(&mut self) {
-        self.energy.kinetic = self.kinetic_energy();
-        let (mut int, mut hg, mut eroded) = (0.0, 0.0, 0.0);
-        for e in &self.elements {
-            if e.alive {
-                int += e.internal_energy;
-                hg += e.hourglass_energy;
-            } else {
-                eroded += e.internal_energy + e.hourglass_energy;
-            }
-        }
-        self.energy.internal = int;
-        self.energy.hourglass = hg;
-        self.energy.eroded = eroded;
+    /// Internal, hourglass and eroded energy: chunked sums over the elements.
+    fn update_element_energies(&mut self) {
+        let elements = &self.elements;
+        let partial: Vec<[f64; 3]> = self.pool.install(|| {
+            elements
+                .par_chunks(NODE_CHUNK)
+                .map(|els| {
+                    els.iter().fold([0.0; 3], |acc, e| {
+                        if e.alive {
+                            [acc[0] + e.internal_energy, acc[1] + e.hourglass_energy, acc[2]]
+                        } else {
+                            [acc[0], acc[1], acc[2] + e.internal_energy + e.hourglass_energy]
+                        }
+                    })
+                })
+                .collect()
+        });
+        let total = partial.iter().fold([0.0; 3], |acc, p| hex8::add(acc, *p));
+        self.energy.internal = total[0];
+        self.energy.hourglass = total[1];
+        self.energy.eroded = total[2];
     }
 
     /// The numerical watchdog.
