@@ -182,9 +182,9 @@ mod tests {
         assert_eq!(case.mode, Mode::Fe);
         assert_eq!(case.ice.thickness, 1.0);
         assert_eq!(case.fe.element_size, 0.5);
-        assert_eq!(case.fe.layers, 2);
-        assert_eq!(case.fe.plate, PlateScenario::default());
-        assert_eq!(case.run.end_time, 0.4);
+        assert_eq!(case.fe.layers, 4);
+        assert_eq!(case.fe.plate, PlateScenario { push_speed: 2.0, ..PlateScenario::default() });
+        assert_eq!(case.run.end_time, 1.0);
         assert_eq!(case.run.output_interval, 0.02);
         assert_eq!(case.ice_density_fe(), 910.0);
     }

@@ -83,7 +83,9 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
         report_progress(sim.time, end, wall.elapsed().as_secs_f64());
         eprintln!();
     }
-    rec.record_history(&sim);
+    if failure.is_none() {
+        rec.record_history(&sim);
+    }
     rec.write(&sim)?;
     let summary = summary(loaded, &sim, &rec, wall.elapsed().as_secs_f64(), threads, failure.as_ref());
     crate::io::write_summary(&out_dir.join("summary.json"), &summary)?;

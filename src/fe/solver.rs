@@ -256,7 +256,11 @@ impl Simulation {
     fn forces(&mut self, dt: f64) -> Result<f64, SolverError> {
         let (dt_min, inverted, failed) = self.element_pass(dt);
         if let Some((element, volume)) = inverted {
-            return Err(SolverError::InvertedElement { element, volume, time: self.time + dt });
+            let time = self.time + dt;
+            if volume.is_nan() {
+                return Err(SolverError::NotFinite { node: self.first_non_finite_node(), time });
+            }
+            return Err(SolverError::InvertedElement { element, volume, time });
         }
         if failed > 0 {
             self.erode_failed();
@@ -432,13 +436,14 @@ impl Simulation {
         self.energy.eroded = total[2];
     }
 
+    fn first_non_finite_node(&self) -> usize {
+        (0..self.x.len()).find(|&n| !(self.x[n].iter().chain(&self.v[n]).all(|a| a.is_finite()))).unwrap_or(0)
+    }
+
     /// The numerical watchdog.
     fn check(&self) -> Result<(), SolverError> {
         if !self.energy.kinetic.is_finite() || !self.dt.is_finite() {
-            let node = (0..self.x.len())
-                .find(|&n| !(self.x[n].iter().chain(&self.v[n]).all(|a| a.is_finite())))
-                .unwrap_or(0);
-            return Err(SolverError::NotFinite { node, time: self.time });
+            return Err(SolverError::NotFinite { node: self.first_non_finite_node(), time: self.time });
         }
         if self.dt < self.watchdog.min_dt_fraction * self.dt_initial {
             return Err(SolverError::TimeStepCollapse { dt: self.dt, dt0: self.dt_initial, time: self.time });
@@ -518,5 +523,74 @@ fn first_by_index(a: Option<(usize, f64)>, b: Option<(usize, f64)>) -> Option<(u
         (Some(p), Some(q)) => Some(if p.0 <= q.0 { p } else { q }),
         (p, None) => p,
         (None, q) => q,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fe::element::{HourglassForm, KernelParams};
+    use crate::fe::material::Elastic;
+    use crate::fe::mesh::block;
+
+    fn cube_model() -> Model {
+        Model {
+            mesh: block([0.0; 3], [1.0; 3], [2, 2, 2]).unwrap(),
+            material: MaterialModel::Elastic(Elastic { bulk: 1e6, shear: 5e5 }),
+            density: 1.0,
+            kernel: KernelParams {
+                hourglass: HourglassForm::Viscous,
+                hourglass_coefficient: 0.1,
+                q_quadratic: 1.5,
+                q_linear: 0.06,
+                erode_failed: true,
+            },
+            time_step_scale: 0.9,
+            gravity: [0.0; 3],
+            water: None,
+            velocity_bcs: vec![],
+            loads: vec![],
+            mass_damping: 0.0,
+            initial_velocity: [0.0; 3],
+        }
+    }
+
+    #[test]
+    fn watchdog_names_the_non_finite_node() {
+        let mut sim = Simulation::new(cube_model(), 1).unwrap();
+        sim.v[5][1] = f64::NAN;
+        match sim.step() {
+            Err(SolverError::NotFinite { node, .. }) => assert_eq!(node, 5),
+            other => panic!("expected NotFinite, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn watchdog_detects_time_step_collapse() {
+        let mut sim = Simulation::new(cube_model(), 1).unwrap();
+        sim.watchdog.min_dt_fraction = 2.0;
+        assert!(matches!(sim.step(), Err(SolverError::TimeStepCollapse { .. })));
+    }
+
+    #[test]
+    fn inverted_element_is_reported() {
+        let mut sim = Simulation::new(cube_model(), 1).unwrap();
+        // Drive the top centre node through the bottom of the cube in one step.
+        let top_centre = sim.model.mesh.nodes_where(|p| (p[0] - 0.5).abs() < 1e-9 && (p[1] - 0.5).abs() < 1e-9 && p[2] > 0.99)[0];
+        sim.v[top_centre as usize] = [0.0, 0.0, -4.0 / sim.dt];
+        assert!(matches!(sim.step(), Err(SolverError::InvertedElement { .. })));
+    }
+
+    #[test]
+    fn rigid_translation_is_force_free_and_conserves_energy() {
+        let mut model = cube_model();
+        model.initial_velocity = [1.0, -2.0, 0.5];
+        let mut sim = Simulation::new(model, 1).unwrap();
+        for _ in 0..50 {
+            sim.step().unwrap();
+        }
+        // Round-off forces only: K * 1e-16 on unit faces over nodal masses of 1/8 kg.
+        assert!(sim.a.iter().flatten().all(|a| a.abs() < 1e-6));
+        assert!(sim.energy.error() < 1e-12);
     }
 }
