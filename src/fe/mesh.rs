@@ -45,6 +45,7 @@ pub struct Mesh {
     pub coords: Vec<[f64; 3]>,
     pub hexes: Vec<[u32; 8]>,
     pub node_sets: BTreeMap<String, Vec<u32>>,
+    pub element_sets: BTreeMap<String, Vec<u32>>,
 }
 
 /// Compressed node -> (element, local node) incidence, sorted by element: the fixed order in
@@ -83,6 +84,12 @@ impl Mesh {
         for (name, set) in &self.node_sets {
             if let Some(bad) = set.iter().find(|&&i| i >= n) {
                 return Err(MeshError(format!("node set `{name}`: node {bad} does not exist")));
+            }
+        }
+        let m = self.hexes.len() as u32;
+        for (name, set) in &self.element_sets {
+            if let Some(bad) = set.iter().find(|&&i| i >= m) {
+                return Err(MeshError(format!("element set `{name}`: element {bad} does not exist")));
             }
         }
         Ok(())
@@ -136,7 +143,19 @@ impl Mesh {
         faces
     }
 
-    /// Nodes whose coordinate `axis` is within `tol` of `value`.
+    /// Elements whose centroid satisfies `pred`.
+    pub fn elements_where(&self, pred: impl Fn(&[f64; 3]) -> bool) -> Vec<u32> {
+        (0..self.hexes.len())
+            .filter(|&e| {
+                let x = self.element_coords(e);
+                let c = [0, 1, 2].map(|d| 0.125 * x.iter().map(|p| p[d]).sum::<f64>());
+                pred(&c)
+            })
+            .map(|e| e as u32)
+            .collect()
+    }
+
+    /// Nodes whose coordinates satisfy `pred`.
     pub fn nodes_where(&self, pred: impl Fn(&[f64; 3]) -> bool) -> Vec<u32> {
         (0..self.coords.len() as u32).filter(|&i| pred(&self.coords[i as usize])).collect()
     }
@@ -178,7 +197,7 @@ pub fn block(origin: [f64; 3], size: [f64; 3], n: [usize; 3]) -> Result<Mesh, Me
             }
         }
     }
-    Ok(Mesh { coords, hexes, node_sets: BTreeMap::new() })
+    Ok(Mesh { coords, hexes, ..Default::default() })
 }
 
 #[cfg(test)]

@@ -27,9 +27,11 @@ impl H5Writer for CLibWriter {
 
     fn write_file(&self, path: &Path, root: &Group) -> Result<(), IoError> {
         root.validate().map_err(|e| e.in_file(path))?;
-        let file = File::create(path).map_err(|e| IoError::caused(path, "cannot create HDF5 file", e))?;
+        let file =
+            File::create(path).map_err(|e| IoError::caused(path, "cannot create HDF5 file", e))?;
         write_group(&file, root).map_err(|(what, e)| IoError::caused(path, what, e))?;
-        file.close().map_err(|e| IoError::caused(path, "cannot close HDF5 file", e))
+        file.close()
+            .map_err(|e| IoError::caused(path, "cannot close HDF5 file", e))
     }
 }
 
@@ -43,13 +45,17 @@ fn child_path(h: &H5Group, name: &str) -> String {
 
 fn write_group(h: &H5Group, g: &Group) -> Step<()> {
     for (name, a) in &g.attrs {
-        step(write_attr(h, name, a), || format!("cannot write attribute {name:?} of group {}", h.name()))?;
+        step(write_attr(h, name, a), || {
+            format!("cannot write attribute {name:?} of group {}", h.name())
+        })?;
     }
     for (name, d) in &g.datasets {
         write_dataset(h, name, d)?;
     }
     for (name, sub) in &g.groups {
-        let hs = step(h.create_group(name), || format!("cannot create group {}", child_path(h, name)))?;
+        let hs = step(h.create_group(name), || {
+            format!("cannot create group {}", child_path(h, name))
+        })?;
         write_group(&hs, sub)?;
     }
     Ok(())
@@ -66,7 +72,9 @@ fn write_dataset(h: &H5Group, name: &str, d: &Dataset) -> Step<()> {
         || format!("cannot write dataset {p}"),
     )?;
     for (an, a) in &d.attrs {
-        step(write_attr(&ds, an, a), || format!("cannot write attribute {an:?} of dataset {p}"))?;
+        step(write_attr(&ds, an, a), || {
+            format!("cannot write attribute {an:?} of dataset {p}")
+        })?;
     }
     Ok(())
 }
@@ -74,7 +82,10 @@ fn write_dataset(h: &H5Group, name: &str, d: &Dataset) -> Step<()> {
 fn create<T: H5Type>(h: &H5Group, name: &str, shape: &[usize], v: &[T]) -> hdf5::Result<H5Dataset> {
     let view = ArrayViewD::from_shape(IxDyn(shape), v)?;
     // no_chunk: hdf5-metno would otherwise chunk a zero-size dataset.
-    h.new_dataset_builder().no_chunk().with_data(&view).create(name)
+    h.new_dataset_builder()
+        .no_chunk()
+        .with_data(&view)
+        .create(name)
 }
 
 fn write_attr(loc: &Location, name: &str, a: &Attr) -> hdf5::Result<()> {
@@ -83,16 +94,22 @@ fn write_attr(loc: &Location, name: &str, a: &Attr) -> hdf5::Result<()> {
         Attr::I64(x) => loc.new_attr::<i64>().create(name)?.write_scalar(x),
         Attr::Str(s) => {
             let v: VarLenUnicode = s.parse().map_err(|e| hdf5::Error::from(format!("{e}")))?;
-            loc.new_attr::<VarLenUnicode>().create(name)?.write_scalar(&v)
+            loc.new_attr::<VarLenUnicode>()
+                .create(name)?
+                .write_scalar(&v)
         }
-        Attr::F64s(v) => loc.new_attr::<f64>().shape(v.len()).create(name)?.write(v.as_slice()),
+        Attr::F64s(v) => loc
+            .new_attr::<f64>()
+            .shape(v.len())
+            .create(name)?
+            .write(v.as_slice()),
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::test_tree::sample_tree;
+    use crate::io::test_util::{sample_tree, Scratch};
 
     fn sorted(mut v: Vec<String>) -> Vec<String> {
         v.sort();
@@ -104,7 +121,12 @@ mod tests {
     }
 
     fn check_attrs(loc: &Location, attrs: &[(String, Attr)]) {
-        assert_eq!(sorted(loc.attr_names().unwrap()), names(attrs), "attrs of {}", loc.name());
+        assert_eq!(
+            sorted(loc.attr_names().unwrap()),
+            names(attrs),
+            "attrs of {}",
+            loc.name()
+        );
         for (n, expected) in attrs {
             let a = loc.attr(n).unwrap();
             match expected {
@@ -129,8 +151,26 @@ mod tests {
 
     fn check_group(h: &H5Group, g: &Group) {
         check_attrs(h, &g.attrs);
-        assert_eq!(sorted(h.datasets().unwrap().iter().map(|d| base(&d.name())).collect()), names(&g.datasets));
-        assert_eq!(sorted(h.groups().unwrap().iter().map(|g| base(&g.name())).collect()), names(&g.groups));
+        assert_eq!(
+            sorted(
+                h.datasets()
+                    .unwrap()
+                    .iter()
+                    .map(|d| base(&d.name()))
+                    .collect()
+            ),
+            names(&g.datasets)
+        );
+        assert_eq!(
+            sorted(
+                h.groups()
+                    .unwrap()
+                    .iter()
+                    .map(|g| base(&g.name()))
+                    .collect()
+            ),
+            names(&g.groups)
+        );
         for (n, d) in &g.datasets {
             check_dataset(&h.dataset(n).unwrap(), d);
         }
@@ -145,9 +185,8 @@ mod tests {
 
     #[test]
     fn round_trip_through_hdf5_c_library() {
-        let dir = std::env::temp_dir().join(format!("shipice-clib-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("roundtrip.h5");
+        let dir = Scratch::new("clib");
+        let path = dir.path("roundtrip.h5");
         let tree = sample_tree();
         CLibWriter.write_file(&path, &tree).unwrap();
         check_group(&File::open(&path).unwrap(), &tree);
@@ -158,7 +197,9 @@ mod tests {
         for (_, d) in &mut g.datasets {
             d.attrs.retain(|(_, a)| !matches!(a, Attr::Str(_)));
         }
-        g.groups.iter_mut().for_each(|(_, sub)| strip_string_attrs(sub));
+        g.groups
+            .iter_mut()
+            .for_each(|(_, sub)| strip_string_attrs(sub));
     }
 
     /// rust-hdf5 0.7.16 gives its UTF-8 variable-length strings a UTF-8 base
@@ -166,9 +207,8 @@ mod tests {
     /// no conversion path from it to `VarLenUnicode`. Everything else must read.
     #[test]
     fn c_library_reads_pure_rust_file_except_strings() {
-        let dir = std::env::temp_dir().join(format!("shipice-clib-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("from_pure.h5");
+        let dir = Scratch::new("clib-cross");
+        let path = dir.path("from_pure.h5");
         let mut tree = sample_tree();
         strip_string_attrs(&mut tree);
         crate::io::PureRustWriter.write_file(&path, &tree).unwrap();

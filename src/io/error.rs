@@ -19,12 +19,20 @@ impl IoError {
     /// A failure with no file involved (e.g. a dataset whose shape does not
     /// match its data). A writer attaches the file path with [`IoError::in_file`].
     pub(crate) fn invalid(what: impl Into<String>) -> Self {
-        IoError { path: None, what: what.into(), source: None }
+        IoError {
+            path: None,
+            what: what.into(),
+            source: None,
+        }
     }
 
     /// A failure of an operation on the file `path`, caused by `source`.
     pub(crate) fn caused(path: &Path, what: impl Into<String>, source: impl Into<Source>) -> Self {
-        IoError { path: Some(path.to_path_buf()), what: what.into(), source: Some(source.into()) }
+        IoError {
+            path: Some(path.to_path_buf()),
+            what: what.into(),
+            source: Some(source.into()),
+        }
     }
 
     /// Names `path` as the file concerned, unless a file is already named.

@@ -12,12 +12,12 @@
 
 use std::path::Path;
 
-mod error;
 #[cfg(feature = "hdf5")]
 mod clib;
+mod error;
 mod pure;
 #[cfg(test)]
-mod test_tree;
+mod test_util;
 pub mod tree;
 pub mod writer;
 pub mod xdmf;
@@ -29,8 +29,8 @@ pub use xdmf::*;
 
 /// Writes `summary` to `path` as pretty-printed JSON (atomically).
 pub fn write_summary(path: &Path, summary: &serde_json::Value) -> Result<(), IoError> {
-    let mut text =
-        serde_json::to_string_pretty(summary).map_err(|e| IoError::caused(path, "cannot encode summary as JSON", e))?;
+    let mut text = serde_json::to_string_pretty(summary)
+        .map_err(|e| IoError::caused(path, "cannot encode summary as JSON", e))?;
     text.push('\n');
     writer::write_text_atomic(path, &text)
 }
@@ -41,10 +41,10 @@ mod tests {
 
     #[test]
     fn summary_round_trips_as_pretty_json() {
-        let dir = std::env::temp_dir().join(format!("shipice-summary-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("summary.json");
-        let v = serde_json::json!({"case": "level_ice", "steps": 1200, "peak_force_N": [1.5e6, 2.0e5]});
+        let dir = test_util::Scratch::new("summary");
+        let path = dir.path("summary.json");
+        let v =
+            serde_json::json!({"case": "level_ice", "steps": 1200, "peak_force_N": [1.5e6, 2.0e5]});
         write_summary(&path, &v).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         assert!(text.contains("\n  \"case\": \"level_ice\""));

@@ -81,7 +81,11 @@ impl Dataset {
     }
 
     fn new(shape: &[usize], data: Data) -> Result<Dataset, IoError> {
-        let d = Dataset { shape: shape.to_vec(), data, attrs: Vec::new() };
+        let d = Dataset {
+            shape: shape.to_vec(),
+            data,
+            attrs: Vec::new(),
+        };
         d.check_shape()?;
         Ok(d)
     }
@@ -89,9 +93,14 @@ impl Dataset {
     /// Checks rank >= 1 and that the shape's element count equals the data length.
     pub fn check_shape(&self) -> Result<(), IoError> {
         if self.shape.is_empty() {
-            return Err(IoError::invalid("a dataset needs rank >= 1 (use an attribute for a scalar)"));
+            return Err(IoError::invalid(
+                "a dataset needs rank >= 1 (use an attribute for a scalar)",
+            ));
         }
-        let n = self.shape.iter().try_fold(1usize, |acc, &d| acc.checked_mul(d));
+        let n = self
+            .shape
+            .iter()
+            .try_fold(1usize, |acc, &d| acc.checked_mul(d));
         match n {
             Some(n) if n == self.data.len() => Ok(()),
             Some(n) => Err(IoError::invalid(format!(
@@ -99,7 +108,10 @@ impl Dataset {
                 self.shape,
                 self.data.len()
             ))),
-            None => Err(IoError::invalid(format!("shape {:?} overflows usize", self.shape))),
+            None => Err(IoError::invalid(format!(
+                "shape {:?} overflows usize",
+                self.shape
+            ))),
         }
     }
 }
@@ -151,19 +163,29 @@ impl Group {
     fn validate_at(&self, at: &str) -> Result<(), IoError> {
         check_attrs(&self.attrs, at)?;
         let mut links = HashSet::new();
-        let names = self.datasets.iter().map(|(n, _)| n).chain(self.groups.iter().map(|(n, _)| n));
+        let names = self
+            .datasets
+            .iter()
+            .map(|(n, _)| n)
+            .chain(self.groups.iter().map(|(n, _)| n));
         for name in names {
             check_name(name, at)?;
             if !links.insert(name.as_str()) {
-                return Err(IoError::invalid(format!("{}: name used twice", join(at, name))));
+                return Err(IoError::invalid(format!(
+                    "{}: name used twice",
+                    join(at, name)
+                )));
             }
         }
         for (name, d) in &self.datasets {
             let p = join(at, name);
-            d.check_shape().map_err(|e| IoError::invalid(format!("dataset {p}: {}", e.what())))?;
+            d.check_shape()
+                .map_err(|e| IoError::invalid(format!("dataset {p}: {}", e.what())))?;
             check_attrs(&d.attrs, &p)?;
         }
-        self.groups.iter().try_for_each(|(name, g)| g.validate_at(&join(at, name)))
+        self.groups
+            .iter()
+            .try_for_each(|(name, g)| g.validate_at(&join(at, name)))
     }
 
     fn child_mut(&mut self, name: &str) -> &mut Group {
@@ -219,10 +241,14 @@ fn check_attrs(attrs: &[(String, Attr)], at: &str) -> Result<(), IoError> {
     for (name, a) in attrs {
         check_name(name, at)?;
         if !seen.insert(name.as_str()) {
-            return Err(IoError::invalid(format!("{at}: attribute {name:?} set twice")));
+            return Err(IoError::invalid(format!(
+                "{at}: attribute {name:?} set twice"
+            )));
         }
         if matches!(a, Attr::Str(s) if s.contains('\0')) {
-            return Err(IoError::invalid(format!("{at}: string attribute {name:?} contains NUL")));
+            return Err(IoError::invalid(format!(
+                "{at}: string attribute {name:?} contains NUL"
+            )));
         }
     }
     Ok(())
@@ -258,14 +284,20 @@ mod tests {
     fn put_and_set_attr_replace() {
         let mut root = Group::default();
         root.put("mesh/coordinates", Dataset::f64(&[1], vec![1.0]).unwrap());
-        root.put("mesh/coordinates", Dataset::f64(&[2], vec![1.0, 2.0]).unwrap());
+        root.put(
+            "mesh/coordinates",
+            Dataset::f64(&[2], vec![1.0, 2.0]).unwrap(),
+        );
         root.set_attr("t", Attr::F64(1.0));
         root.set_attr("t", Attr::F64(2.0));
         assert_eq!(root.get_group("mesh").unwrap().datasets.len(), 1);
         assert_eq!(root.get_dataset("mesh/coordinates").unwrap().shape, vec![2]);
         assert_eq!(root.attrs, vec![("t".to_string(), Attr::F64(2.0))]);
         assert!(root.get_dataset("mesh/none").is_none());
-        let d = Dataset::u8(&[1], vec![1]).unwrap().with_attr("a", Attr::I64(1)).with_attr("a", Attr::I64(2));
+        let d = Dataset::u8(&[1], vec![1])
+            .unwrap()
+            .with_attr("a", Attr::I64(1))
+            .with_attr("a", Attr::I64(2));
         assert_eq!(d.attrs, vec![("a".to_string(), Attr::I64(2))]);
     }
 
@@ -277,11 +309,17 @@ mod tests {
 
         let mut bad = root.clone();
         bad.group_mut("g").datasets[0].1.shape = vec![2];
-        assert_eq!(bad.validate().unwrap_err().to_string(), "dataset /g/d: shape [2] needs 2 values, data has 1");
+        assert_eq!(
+            bad.validate().unwrap_err().to_string(),
+            "dataset /g/d: shape [2] needs 2 values, data has 1"
+        );
 
         let mut bad = root.clone();
         bad.group_mut("g/d");
-        assert_eq!(bad.validate().unwrap_err().to_string(), "/g/d: name used twice");
+        assert_eq!(
+            bad.validate().unwrap_err().to_string(),
+            "/g/d: name used twice"
+        );
 
         let mut bad = root.clone();
         bad.attrs.push(("a/b".into(), Attr::I64(1)));

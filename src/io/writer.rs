@@ -59,7 +59,8 @@ pub(crate) fn replace_atomically(
 ) -> Result<(), IoError> {
     let tmp = tmp_path(path);
     let result = write(&tmp).and_then(|()| sync_file(&tmp)).and_then(|()| {
-        fs::rename(&tmp, path).map_err(|e| IoError::caused(path, format!("cannot rename {} to it", tmp.display()), e))
+        fs::rename(&tmp, path)
+            .map_err(|e| IoError::caused(path, format!("cannot rename {} to it", tmp.display()), e))
     });
     if result.is_err() {
         // Best effort: the write may have failed before creating the file.
@@ -72,7 +73,9 @@ pub(crate) fn replace_atomically(
 
 /// Writes `text` to `path` atomically.
 pub(crate) fn write_text_atomic(path: &Path, text: &str) -> Result<(), IoError> {
-    replace_atomically(path, |tmp| fs::write(tmp, text).map_err(|e| IoError::caused(tmp, "cannot write file", e)))
+    replace_atomically(path, |tmp| {
+        fs::write(tmp, text).map_err(|e| IoError::caused(tmp, "cannot write file", e))
+    })
 }
 
 fn sync_file(path: &Path) -> Result<(), IoError> {
@@ -101,13 +104,8 @@ fn sync_parent_dir(_path: &Path) {}
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::io::test_util::Scratch;
     use crate::io::{Attr, Dataset};
-
-    fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("shipice-writer-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        dir.join(name)
-    }
 
     fn tree() -> Group {
         let mut root = Group::default();
@@ -118,12 +116,16 @@ mod tests {
 
     #[test]
     fn tmp_path_appends_suffix() {
-        assert_eq!(tmp_path(Path::new("out/r.h5")), PathBuf::from("out/r.h5.tmp"));
+        assert_eq!(
+            tmp_path(Path::new("out/r.h5")),
+            PathBuf::from("out/r.h5.tmp")
+        );
     }
 
     #[test]
     fn write_atomic_replaces_and_leaves_no_tmp() {
-        let path = scratch("replace.h5");
+        let dir = Scratch::new("replace");
+        let path = dir.path("r.h5");
         fs::write(&path, b"old").unwrap();
         write_atomic(&PureRustWriter, &path, &tree()).unwrap();
         assert!(fs::read(&path).unwrap().starts_with(b"\x89HDF\r\n\x1a\n"));
@@ -132,20 +134,29 @@ mod tests {
 
     #[test]
     fn failed_write_keeps_old_file_and_removes_tmp() {
-        let path = scratch("keep.h5");
+        let dir = Scratch::new("keep");
+        let path = dir.path("keep.h5");
         fs::write(&path, b"old").unwrap();
         let mut bad = tree();
         bad.datasets[0].1.shape = vec![3];
         let e = write_atomic(&*default_writer(), &path, &bad).unwrap_err();
-        assert!(e.to_string().contains("keep.h5.tmp: dataset /d: shape [3]"), "{e}");
+        assert!(
+            e.to_string().contains("keep.h5.tmp: dataset /d: shape [3]"),
+            "{e}"
+        );
         assert_eq!(fs::read(&path).unwrap(), b"old");
         assert!(!tmp_path(&path).exists());
     }
 
     #[test]
     fn error_names_the_file_when_directory_is_missing() {
-        let path = scratch("no/such/dir/r.h5");
+        let dir = Scratch::new("missing");
+        let path = dir.path("no/such/dir/r.h5");
         let e = write_atomic(&*default_writer(), &path, &tree()).unwrap_err();
-        assert!(e.to_string().starts_with(&tmp_path(&path).display().to_string()), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with(&tmp_path(&path).display().to_string()),
+            "{e}"
+        );
     }
 }

@@ -1,22 +1,30 @@
 //! XDMF 3 light-data file for a temporal collection of hexahedral meshes whose
-//! heavy data lives in one HDF5 results file (ParaView: "XDMF Reader"
-//! `Xdmf3ReaderS`; also read by meshio's XDMF reader? no: see below).
+//! heavy data lives in one HDF5 results file, for ParaView's `Xdmf3ReaderS`
+//! (checked with ParaView 5.11: hexahedra, positive volumes, deformed frames,
+//! all arrays). The HDF5 name is resolved relative to the XDMF file's
+//! directory; in pvpython pass the XDMF path with its directory (a bare
+//! `r.xdmf` made Xdmf 3 look for `r.xdmfr.h5`).
 //!
 //! Layout expected in the HDF5 file (paths relative to its root):
 //! * `coords_path`: initial node coordinates, f64 `[n_nodes, 3]`;
 //! * `connectivity_path`: hexahedra, i64 `[n_cells, 8]`, 0-based node indices
 //!   in LS-DYNA order (N1..N4 bottom face, N5..N8 top face, each face counted
 //!   the same way round), which is also XDMF's/VTK's `Hexahedron` order;
-//! * per frame, `<h5_group>/<field>` for each field: f64 `[n, 3]` for a
-//!   3-component field (written as an XDMF `Vector`) and f64 `[n]` for a
-//!   1-component field (`Scalar`), with n = n_nodes (`Center="Node"`) or
-//!   n = n_cells (`Center="Cell"`).
+//! * per frame, `<h5_group>/<field>` for each listed field: f64 `[n, 3]` for a
+//!   3-component field (an XDMF `Vector`) and f64 `[n]` for a 1-component
+//!   field (`Scalar`), with n = n_nodes (`Center="Node"`) or n = n_cells
+//!   (`Center="Cell"`).
 //!
-//! Deformed geometry: when a frame has a 3-component node field named
-//! `displacement`, that frame's geometry is the XDMF function `$0 + $1` of the
-//! initial coordinates and the displacement, so no per-frame coordinates are
-//! stored; otherwise the frame uses the initial coordinates. The topology and
-//! initial coordinates are referenced, not copied, by every frame.
+//! Deformed geometry: a frame whose `node_fields` list
+//! ([`FRAME_COORDINATES`], 3) takes its geometry from
+//! `<h5_group>/coordinates`, the current node coordinates the solver stores
+//! for that frame (initial coordinates plus displacement); that entry is the
+//! geometry, not an attribute. Any other frame uses `coords_path`. The XDMF
+//! function form (`ItemType="Function"`, `$0 + $1` of coordinates and
+//! displacement) would avoid the copy, but ParaView 5.11's `Xdmf3ReaderS`
+//! reads such a geometry as empty ("Skipping unrecognized array type"), so
+//! it is not used. Topology and initial coordinates are referenced, not
+//! copied, by every frame.
 
 use std::path::Path;
 
@@ -35,8 +43,8 @@ pub struct XdmfFrame {
     pub cell_fields: Vec<(String, usize)>,
 }
 
-/// The node field that, when present with 3 components, deforms the geometry.
-pub const DISPLACEMENT: &str = "displacement";
+/// The node field that, listed with 3 components, is the frame's geometry.
+pub const FRAME_COORDINATES: &str = "coordinates";
 
 /// Writes the XDMF file `path` (atomically) describing `frames` whose heavy
 /// data is in `h5_file_name`, given relative to the directory of `path`.
@@ -49,7 +57,13 @@ pub fn write_xdmf(
     connectivity_path: &str,
     frames: &[XdmfFrame],
 ) -> Result<(), IoError> {
-    let mesh = Mesh { h5: h5_file_name, n_nodes, n_cells, coords: coords_path, hexes: connectivity_path };
+    let mesh = Mesh {
+        h5: h5_file_name,
+        n_nodes,
+        n_cells,
+        coords: coords_path,
+        hexes: connectivity_path,
+    };
     let xml = xdmf_text(&mesh, frames).map_err(|e| e.in_file(path))?;
     write_text_atomic(path, &xml)
 }
@@ -70,7 +84,9 @@ enum Number {
 
 fn xdmf_text(mesh: &Mesh, frames: &[XdmfFrame]) -> Result<String, IoError> {
     if mesh.n_nodes == 0 || mesh.n_cells == 0 {
-        return Err(IoError::invalid("XDMF mesh needs at least one node and one cell"));
+        return Err(IoError::invalid(
+            "XDMF mesh needs at least one node and one cell",
+        ));
     }
     let mut s = String::from(concat!(
         "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n",
@@ -87,16 +103,28 @@ fn xdmf_text(mesh: &Mesh, frames: &[XdmfFrame]) -> Result<String, IoError> {
 
 fn frame_grid(mesh: &Mesh, index: usize, f: &XdmfFrame) -> Result<String, IoError> {
     if !f.time.is_finite() {
-        return Err(IoError::invalid(format!("frame {index}: time {} is not finite", f.time)));
+        return Err(IoError::invalid(format!(
+            "frame {index}: time {} is not finite",
+            f.time
+        )));
     }
     let group = f.h5_group.trim_matches('/');
     let mut s = format!("      <Grid Name=\"frame_{index}\" GridType=\"Uniform\">\n");
     s.push_str(&format!("        <Time Value=\"{:?}\"/>\n", f.time));
-    s.push_str(&format!("        <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"{}\">\n", mesh.n_cells));
-    s.push_str(&data_item(mesh.h5, mesh.hexes, &[mesh.n_cells, 8], Number::Int, 10));
+    s.push_str(&format!(
+        "        <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"{}\">\n",
+        mesh.n_cells
+    ));
+    s.push_str(&data_item(
+        mesh.h5,
+        mesh.hexes,
+        &[mesh.n_cells, 8],
+        Number::Int,
+        10,
+    ));
     s.push_str("        </Topology>\n");
     s.push_str(&geometry(mesh, group, f)?);
-    for (name, nc) in &f.node_fields {
+    for (name, nc) in f.node_fields.iter().filter(|(n, _)| n != FRAME_COORDINATES) {
         s.push_str(&attribute(mesh.h5, group, name, *nc, "Node", mesh.n_nodes)?);
     }
     for (name, nc) in &f.cell_fields {
@@ -107,33 +135,37 @@ fn frame_grid(mesh: &Mesh, index: usize, f: &XdmfFrame) -> Result<String, IoErro
 }
 
 fn geometry(mesh: &Mesh, group: &str, f: &XdmfFrame) -> Result<String, IoError> {
-    let dims = [mesh.n_nodes, 3];
-    let coords = |indent| data_item(mesh.h5, mesh.coords, &dims, Number::Float, indent);
-    let mut s = String::from("        <Geometry GeometryType=\"XYZ\">\n");
-    match f.node_fields.iter().find(|(n, _)| n == DISPLACEMENT) {
-        None => s.push_str(&coords(10)),
-        Some((_, 3)) => {
-            s.push_str(&format!(
-                "          <DataItem ItemType=\"Function\" Function=\"$0 + $1\" Dimensions=\"{}\">\n",
-                dims_text(&dims)
-            ));
-            s.push_str(&coords(12));
-            s.push_str(&data_item(mesh.h5, &join(group, DISPLACEMENT), &dims, Number::Float, 12));
-            s.push_str("          </DataItem>\n");
-        }
+    let path = match f.node_fields.iter().find(|(n, _)| n == FRAME_COORDINATES) {
+        None => mesh.coords.to_string(),
+        Some((_, 3)) => join(group, FRAME_COORDINATES),
         Some((_, nc)) => {
-            return Err(IoError::invalid(format!("node field {DISPLACEMENT:?} has {nc} components, needs 3")))
+            return Err(IoError::invalid(format!(
+                "node field {FRAME_COORDINATES:?} has {nc} components, needs 3"
+            )))
         }
-    }
-    s.push_str("        </Geometry>\n");
-    Ok(s)
+    };
+    Ok(format!(
+        "        <Geometry GeometryType=\"XYZ\">\n{}        </Geometry>\n",
+        data_item(mesh.h5, &path, &[mesh.n_nodes, 3], Number::Float, 10)
+    ))
 }
 
-fn attribute(h5: &str, group: &str, name: &str, nc: usize, center: &str, n: usize) -> Result<String, IoError> {
+fn attribute(
+    h5: &str,
+    group: &str,
+    name: &str,
+    nc: usize,
+    center: &str,
+    n: usize,
+) -> Result<String, IoError> {
     let (kind, dims) = match nc {
         1 => ("Scalar", vec![n]),
         3 => ("Vector", vec![n, 3]),
-        _ => return Err(IoError::invalid(format!("field {name:?} has {nc} components; 1 or 3 are supported"))),
+        _ => {
+            return Err(IoError::invalid(format!(
+                "field {name:?} has {nc} components; 1 or 3 are supported"
+            )))
+        }
     };
     let mut s = format!(
         "        <Attribute Name=\"{}\" AttributeType=\"{kind}\" Center=\"{center}\">\n",
@@ -159,7 +191,10 @@ fn data_item(h5: &str, path: &str, dims: &[usize], num: Number, indent: usize) -
 }
 
 fn dims_text(dims: &[usize]) -> String {
-    dims.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ")
+    dims.iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn join(group: &str, name: &str) -> String {
@@ -171,7 +206,11 @@ fn join(group: &str, name: &str) -> String {
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;").replace('\'', "&apos;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&apos;")
 }
 
 #[cfg(test)]
@@ -182,31 +221,54 @@ mod tests {
         XdmfFrame {
             time,
             h5_group: "frames/0001".into(),
-            node_fields: node_fields.iter().map(|(n, c)| (n.to_string(), *c)).collect(),
+            node_fields: node_fields
+                .iter()
+                .map(|(n, c)| (n.to_string(), *c))
+                .collect(),
             cell_fields: vec![("stress_vm".into(), 1)],
         }
     }
 
     fn mesh() -> Mesh<'static> {
-        Mesh { h5: "r&d.h5", n_nodes: 12, n_cells: 2, coords: "mesh/coordinates", hexes: "/mesh/hexahedra" }
+        Mesh {
+            h5: "r&d.h5",
+            n_nodes: 12,
+            n_cells: 2,
+            coords: "mesh/coordinates",
+            hexes: "/mesh/hexahedra",
+        }
     }
 
     #[test]
-    fn displacement_frame_uses_function_geometry() {
-        let s = xdmf_text(&mesh(), &[frame(0.5, &[("displacement", 3), ("temp", 1)])]).unwrap();
+    fn frame_with_coordinates_uses_them_as_geometry() {
+        let s = xdmf_text(
+            &mesh(),
+            &[frame(
+                0.5,
+                &[("coordinates", 3), ("displacement", 3), ("temp", 1)],
+            )],
+        )
+        .unwrap();
         assert!(s.contains("<Time Value=\"0.5\"/>"));
-        assert!(s.contains("Function=\"$0 + $1\" Dimensions=\"12 3\""));
         assert!(s.contains("Dimensions=\"2 8\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">r&amp;d.h5:/mesh/hexahedra<"));
-        assert!(s.contains(">r&amp;d.h5:/frames/0001/displacement</DataItem>"));
+        assert!(s.contains(concat!(
+            "<Geometry GeometryType=\"XYZ\">\n          <DataItem Dimensions=\"12 3\" NumberType=\"Float\" ",
+            "Precision=\"8\" Format=\"HDF\">r&amp;d.h5:/frames/0001/coordinates</DataItem>\n        </Geometry>"
+        )));
+        assert!(!s.contains("Attribute Name=\"coordinates\""));
+        assert!(s.contains(
+            "<Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">"
+        ));
         assert!(s.contains("<Attribute Name=\"temp\" AttributeType=\"Scalar\" Center=\"Node\">"));
         assert!(s.contains("Dimensions=\"12\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">r&amp;d.h5:/frames/0001/temp<"));
-        assert!(s.contains("<Attribute Name=\"stress_vm\" AttributeType=\"Scalar\" Center=\"Cell\">"));
+        assert!(
+            s.contains("<Attribute Name=\"stress_vm\" AttributeType=\"Scalar\" Center=\"Cell\">")
+        );
     }
 
     #[test]
-    fn frame_without_displacement_uses_initial_coordinates() {
-        let s = xdmf_text(&mesh(), &[frame(0.0, &[])]).unwrap();
-        assert!(!s.contains("Function"));
+    fn frame_without_coordinates_uses_initial_coordinates() {
+        let s = xdmf_text(&mesh(), &[frame(0.0, &[("displacement", 3)])]).unwrap();
         assert!(s.contains(">r&amp;d.h5:/mesh/coordinates</DataItem>\n        </Geometry>"));
     }
 
@@ -214,19 +276,33 @@ mod tests {
     fn bad_input_is_an_error() {
         assert!(xdmf_text(&mesh(), &[frame(f64::NAN, &[])]).is_err());
         assert!(xdmf_text(&mesh(), &[frame(0.0, &[("strain", 6)])]).is_err());
-        assert!(xdmf_text(&mesh(), &[frame(0.0, &[("displacement", 1)])]).is_err());
-        let empty = Mesh { n_cells: 0, ..mesh() };
+        assert!(xdmf_text(&mesh(), &[frame(0.0, &[("coordinates", 1)])]).is_err());
+        let empty = Mesh {
+            n_cells: 0,
+            ..mesh()
+        };
         assert!(xdmf_text(&empty, &[]).is_err());
     }
 
     #[test]
     fn write_xdmf_writes_the_file_and_names_it_on_error() {
-        let dir = std::env::temp_dir().join(format!("shipice-xdmf-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("r.xdmf");
-        write_xdmf(&path, "r.h5", 12, 2, "mesh/coordinates", "mesh/hexahedra", &[frame(0.0, &[])]).unwrap();
+        let dir = crate::io::test_util::Scratch::new("xdmf");
+        let path = dir.path("r.xdmf");
+        write_xdmf(
+            &path,
+            "r.h5",
+            12,
+            2,
+            "mesh/coordinates",
+            "mesh/hexahedra",
+            &[frame(0.0, &[])],
+        )
+        .unwrap();
         assert!(std::fs::read_to_string(&path).unwrap().starts_with("<?xml"));
         let e = write_xdmf(&path, "r.h5", 0, 2, "c", "h", &[]).unwrap_err();
-        assert!(e.to_string().starts_with(&path.display().to_string()), "{e}");
+        assert!(
+            e.to_string().starts_with(&path.display().to_string()),
+            "{e}"
+        );
     }
 }

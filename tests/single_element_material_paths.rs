@@ -1,0 +1,291 @@
+//! One brick (unit cube), every node on a prescribed velocity, driven along homogeneous
+//! deformation paths through the LS-DYNA *MAT_013 (ISOTROPIC_ELASTIC_FAILURE) logic of
+//! fe-algorithms.md section 1.2 (its test cases (a)-(c)) with the seed 002 ice of models.md
+//! section 3 (rho 910, G 2.2 GPa, K 5.26 GPa, sigma_y 2.12 MPa, no hardening, EPF 0.35,
+//! PRF -4 MPa). A linear velocity field is reproduced exactly by the uniform-gradient brick
+//! (patch test), so the material point sees the prescribed rate of deformation exactly and
+//! the checks are of the material update, the failure latch and the erosion bookkeeping.
+//!
+//! (a) Uniaxial strain compression to 2 % (1e-2 /s, 3e-6 strain per step): past yield the von
+//!     Mises stress equals sigma_y within 1e-6 relative (radial return onto a flat yield
+//!     surface is exact up to round-off; 1e-6 leaves room for the Jaumann rotation, which is
+//!     zero here, and for round-off in sqrt(3/2 s:s)); the deviator is (1/3, 1/3, -2/3) sigma_y;
+//!     the pressure equals -K ln(V/V0) of the current node positions within 1e-9 relative and
+//!     grows monotonically. Before yield sigma_vm = 2G |ln(V/V0)| within 1e-4 (the deviator is
+//!     integrated incrementally with the end-of-step gradient: first-order in the 3e-6 step).
+//! (b) Hydrostatic tension (dilation at 1e-3 /s, 3e-7 volumetric strain per step): the element
+//!     fails in the first step with p <= PRF, p there within 1 % of PRF (the step overshoots by
+//!     at most K * 3 * 1e-3 * dt = 1.6 kPa, 0.04 %; 1 % is the issue's bound); it is deleted
+//!     (eroded_count 1, alive false; the solver then reports NoLiveElements, the only element
+//!     being gone). With erode_failed = false it is kept, latched failed, and carries no tension
+//!     afterwards: pressure and deviator exactly 0, nodal reactions below 1e-9 of the force at
+//!     cut-off; compressed back below V0 it carries pressure -K ln(V/V0) again (fluid).
+//! (c) Simple shear v_x = 1 /s * z: eps_p grows at about gamma/sqrt(3) and the element is eroded
+//!     in the first step with eps_p >= 0.35; eps_p there within 1 % of 0.35 (per-step increment
+//!     ~2e-4, 0.05 %; 1 % is the issue's bound). The pressure stays 0 (isochoric) and
+//!     sigma_vm = sigma_y while plastic.
+//! (d) Elastic material, a general velocity gradient (stretch + shear + spin) for 0.05 s and its
+//!     reverse for 0.05 s, back to the start: kinetic + internal = initial kinetic + work of
+//!     the supports within 1 % at every step (sim.energy.error(); the issue's bound; 1e-4-level
+//!     was measured, the residual being the trapezoid rules of the work and stress power) and
+//!     the nodes return to the start within 1e-12.
+
+use shipice::fe::element::{HourglassForm, KernelParams};
+use shipice::fe::material::{von_mises, Elastic, ElasticPlasticFailure};
+use shipice::fe::mesh;
+use shipice::fe::model::{MaterialModel, Model, VelocityBc};
+use shipice::fe::solver::{Simulation, SolverError};
+
+const RHO: f64 = 910.0;
+const G: f64 = 2.2e9;
+const K: f64 = 5.26e9;
+const SIGMA_Y: f64 = 2.12e6;
+const EPF: f64 = 0.35;
+const PRF: f64 = -4.0e6;
+
+fn ice() -> ElasticPlasticFailure {
+    ElasticPlasticFailure { bulk: K, shear: G, yield_stress: SIGMA_Y, hardening: 0.0, failure_strain: EPF, cutoff_pressure: PRF }
+}
+
+/// One unit cube; node i gets the velocity grad . (x_i - centre), one BC per node (so that
+/// `sim.reactions[i]` is the force on node i).
+fn model(material: MaterialModel, grad: [[f64; 3]; 3], erode: bool) -> Model {
+    let mesh = mesh::block([0.0; 3], [1.0; 3], [1, 1, 1]).unwrap();
+    let bcs = mesh
+        .coords
+        .iter()
+        .enumerate()
+        .map(|(i, x)| {
+            let r = [x[0] - 0.5, x[1] - 0.5, x[2] - 0.5];
+            VelocityBc {
+                name: format!("n{i}"),
+                nodes: vec![i as u32],
+                components: [true; 3],
+                velocity: std::array::from_fn(|a| (0..3).map(|b| grad[a][b] * r[b]).sum()),
+                ramp_time: 0.0,
+            }
+        })
+        .collect();
+    Model {
+        mesh,
+        material,
+        density: RHO,
+        kernel: KernelParams { hourglass: HourglassForm::Viscous, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: erode },
+        time_step_scale: 0.9,
+        gravity: [0.0; 3],
+        water: None,
+        velocity_bcs: bcs,
+        loads: vec![],
+        mass_damping: 0.0,
+        initial_velocity: [0.0; 3],
+    }
+}
+
+/// Volume of the current brick from the node positions.
+fn volume(sim: &Simulation) -> f64 {
+    let x: [[f64; 3]; 8] = std::array::from_fn(|k| sim.x[sim.model.mesh.hexes[0][k] as usize]);
+    shipice::fe::hex8::volume_gradient(&x).1
+}
+
+#[test]
+fn uniaxial_strain_compression_saturates_deviator_and_grows_pressure() {
+    let rate = 1e-2;
+    let grad = [[0.0; 3], [0.0; 3], [0.0, 0.0, -rate]];
+    let mut sim = Simulation::new(model(MaterialModel::ElasticPlasticFailure(ice()), grad, true), 1).unwrap();
+    let (mut yielded_at, mut p_last, mut worst_vm, mut worst_p, mut worst_el, mut n_plastic) = (None, 0.0, 0.0f64, 0.0f64, 0.0f64, 0);
+    while volume(&sim) > 0.98 {
+        sim.step().unwrap();
+        let mp = sim.elements[0].mp;
+        let vol = volume(&sim);
+        let p_ref = -K * vol.ln();
+        worst_p = worst_p.max((mp.pressure / p_ref - 1.0).abs());
+        assert!(mp.pressure > p_last, "pressure must grow: {} after {p_last}", mp.pressure);
+        p_last = mp.pressure;
+        let vm = von_mises(&mp.deviator);
+        if mp.plastic_strain > 0.0 {
+            yielded_at.get_or_insert(-vol.ln());
+            worst_vm = worst_vm.max((vm / SIGMA_Y - 1.0).abs());
+            n_plastic += 1;
+            let s = mp.deviator;
+            for (i, f) in [(0, 1.0 / 3.0), (1, 1.0 / 3.0), (2, -2.0 / 3.0)] {
+                assert!((s[i] - f * SIGMA_Y).abs() < 1e-6 * SIGMA_Y, "deviator {s:?}");
+            }
+        } else {
+            worst_el = worst_el.max((vm / (2.0 * G * vol.ln().abs()) - 1.0).abs());
+        }
+    }
+    let mp = sim.elements[0].mp;
+    println!(
+        "(a) yield at volumetric strain {:.4e} (ideal sigma_y/2G = {:.4e}); {n_plastic} plastic steps; worst |vm/sigma_y - 1| {worst_vm:.2e}; \
+         worst elastic |vm/2G eps - 1| {worst_el:.2e}; worst |p/(-K lnV) - 1| {worst_p:.2e}; final p {:.4e} Pa, eps_p {:.4e}, steps {}",
+        yielded_at.unwrap(),
+        SIGMA_Y / (2.0 * G),
+        mp.pressure,
+        mp.plastic_strain,
+        sim.steps
+    );
+    assert!(n_plastic > 1000);
+    assert!(worst_vm < 1e-6, "von Mises off the yield surface by {worst_vm}");
+    assert!(worst_el < 1e-4, "elastic deviator off 2G eps by {worst_el}");
+    assert!(worst_p < 1e-9, "pressure off -K ln(V/V0) by {worst_p}");
+    assert!(!mp.failed && sim.elements[0].alive);
+}
+
+/// Pulls the cube out equally on all faces until it fails; returns (sim, p at the failing step,
+/// p one step before, the step's result).
+fn pull_to_cutoff(erode: bool) -> (Simulation, f64, f64, Result<(), SolverError>) {
+    let rate = 1e-3;
+    let grad = [[rate, 0.0, 0.0], [0.0, rate, 0.0], [0.0, 0.0, rate]];
+    let mut sim = Simulation::new(model(MaterialModel::ElasticPlasticFailure(ice()), grad, erode), 1).unwrap();
+    let mut p_before = 0.0;
+    loop {
+        let result = sim.step();
+        let st = &sim.elements[0];
+        // The failed element reports p = max(p, 0); the pressure the step reached is that of its
+        // volume, which the kernel stores before the failure check.
+        let p = -K * (st.volume / st.volume0).ln();
+        if st.mp.failed {
+            return (sim, p, p_before, result);
+        }
+        result.unwrap();
+        assert!((st.mp.pressure / p - 1.0).abs() < 1e-9);
+        p_before = p;
+        assert!(sim.steps < 100_000, "no failure");
+    }
+}
+
+#[test]
+fn hydrostatic_tension_fails_at_the_cutoff_pressure_and_erodes() {
+    let (sim, p, p_before, result) = pull_to_cutoff(true);
+    println!(
+        "(b) failed at step {} with p = {p:.6e} Pa ({:+.4} % of PRF), p the step before {p_before:.6e}; eroded {} alive {}; result {result:?}",
+        sim.steps,
+        100.0 * (p / PRF - 1.0),
+        sim.eroded_count,
+        sim.elements[0].alive
+    );
+    assert!(p_before > PRF && p <= PRF, "failure not in the step the cut-off was reached: {p_before} -> {p}");
+    assert!((p / PRF - 1.0).abs() < 0.01, "pressure at failure {p} vs {PRF}");
+    assert_eq!(sim.eroded_count, 1);
+    assert!(!sim.elements[0].alive);
+    assert!(matches!(result, Err(SolverError::NoLiveElements { .. })), "{result:?}");
+}
+
+#[test]
+fn hydrostatic_tension_without_erosion_keeps_a_fluid_that_carries_no_tension() {
+    let (mut sim, p, p_before, result) = pull_to_cutoff(false);
+    result.unwrap();
+    assert!(p_before > PRF && p <= PRF && (p / PRF - 1.0).abs() < 0.01, "{p_before} -> {p}");
+    assert_eq!(sim.eroded_count, 0);
+    assert!(sim.elements[0].alive && sim.elements[0].mp.failed);
+    // Force on a node at the cut-off: PRF times a quarter of a face (dV/dx of a cube corner).
+    let f_scale = PRF.abs() * 0.25;
+    let mut worst_reaction = 0.0f64;
+    for _ in 0..500 {
+        sim.step().unwrap();
+        let mp = sim.elements[0].mp;
+        assert_eq!(mp.pressure, 0.0);
+        assert_eq!(mp.deviator, [0.0; 6]);
+        for r in &sim.reactions {
+            worst_reaction = worst_reaction.max(r.iter().map(|a| a.abs()).fold(0.0, f64::max));
+        }
+    }
+    let v_tension = volume(&sim);
+    // Squeeze back at 10x the rate until 0.1 % below V0: compression is carried again.
+    for bc in sim.model.velocity_bcs.iter_mut() {
+        bc.velocity = bc.velocity.map(|a| -10.0 * a);
+    }
+    while volume(&sim) > 0.999 {
+        sim.step().unwrap();
+    }
+    let vol = volume(&sim);
+    let mp = sim.elements[0].mp;
+    println!(
+        "(b') kept: failed {} alive {} at p = {p:.6e}; 500 more tension steps to V/V0 = {v_tension:.6}: p 0, worst nodal reaction {worst_reaction:.2e} N \
+         (scale {f_scale:.1e}); squeezed to V/V0 = {vol:.6}: p = {:.4e} (-K lnV = {:.4e})",
+        mp.failed,
+        sim.elements[0].alive,
+        mp.pressure,
+        -K * vol.ln()
+    );
+    assert!(worst_reaction < 1e-9 * f_scale, "a failed element carried tension: reaction {worst_reaction}");
+    assert!(mp.pressure > 0.0 && (mp.pressure / (-K * vol.ln()) - 1.0).abs() < 1e-9);
+    assert_eq!(mp.deviator, [0.0; 6]);
+}
+
+#[test]
+fn simple_shear_erodes_at_the_failure_strain() {
+    let rate = 1.0;
+    let grad = [[0.0, 0.0, rate], [0.0; 3], [0.0; 3]];
+    let mut sim = Simulation::new(model(MaterialModel::ElasticPlasticFailure(ice()), grad, true), 1).unwrap();
+    let (mut eps_before, mut worst_vm, mut worst_p) = (0.0, 0.0f64, 0.0f64);
+    let result = loop {
+        let result = sim.step();
+        let mp = sim.elements[0].mp;
+        if mp.failed {
+            break result;
+        }
+        result.unwrap();
+        if mp.plastic_strain > 0.0 {
+            worst_vm = worst_vm.max((von_mises(&mp.deviator) / SIGMA_Y - 1.0).abs());
+        }
+        worst_p = worst_p.max(mp.pressure.abs());
+        eps_before = mp.plastic_strain;
+        assert!(sim.steps < 100_000, "no failure");
+    };
+    let eps = sim.elements[0].mp.plastic_strain;
+    let gamma = sim.time * rate;
+    println!(
+        "(c) eroded at step {} (gamma = {gamma:.4}, gamma/sqrt3 = {:.4}) with eps_p = {eps:.6} ({:+.4} % of EPF), before {eps_before:.6}; \
+         worst |vm/sigma_y - 1| {worst_vm:.1e}, max |p| {worst_p:.2e} Pa; eroded {} alive {}; {result:?}",
+        sim.steps,
+        gamma / 3f64.sqrt(),
+        100.0 * (eps / EPF - 1.0),
+        sim.eroded_count,
+        sim.elements[0].alive
+    );
+    assert!(eps_before < EPF && eps >= EPF, "failure not in the step eps_p reached EPF: {eps_before} -> {eps}");
+    assert!((eps / EPF - 1.0).abs() < 0.01, "eps_p at failure {eps}");
+    assert_eq!(sim.eroded_count, 1);
+    assert!(!sim.elements[0].alive);
+    assert!(matches!(result, Err(SolverError::NoLiveElements { .. })), "{result:?}");
+    assert!(worst_vm < 1e-6, "{worst_vm}");
+    // Simple shear keeps the volume: p stays at round-off (K * 1e-15).
+    assert!(worst_p < 1e-4, "{worst_p}");
+}
+
+#[test]
+fn elastic_general_motion_and_back_conserves_energy() {
+    let t_leg = 0.05;
+    // Stretch, shear and spin: up to 3 % strain over one leg.
+    let grad = [[0.4, 0.6, -0.2], [0.2, -0.3, 0.4], [0.5, 0.1, 0.2]];
+    let mut sim = Simulation::new(model(MaterialModel::Elastic(Elastic { bulk: K, shear: G }), grad, true), 1).unwrap();
+    let mut worst = 0.0f64;
+    let mut peak_internal = 0.0f64;
+    for leg in 0..2 {
+        let t_end = (leg + 1) as f64 * t_leg;
+        while sim.time < t_end - 1e-15 {
+            sim.dt = sim.dt.min(t_end - sim.time);
+            sim.step().unwrap();
+            worst = worst.max(sim.energy.error());
+            peak_internal = peak_internal.max(sim.energy.internal);
+        }
+        if leg == 0 {
+            println!("(d) at the turn: {:?}, error {:.2e}", sim.energy, sim.energy.error());
+            for bc in sim.model.velocity_bcs.iter_mut() {
+                bc.velocity = bc.velocity.map(|a| -a);
+            }
+        }
+    }
+    let back = sim.displacement().iter().flatten().map(|a| a.abs()).fold(0.0, f64::max);
+    println!(
+        "(d) back at t = {}: {:?}; worst energy error {worst:.2e}; peak internal {peak_internal:.4e} J, residual internal {:.3e} J; \
+         max displacement {back:.1e}; steps {}",
+        sim.time,
+        sim.energy,
+        sim.energy.internal,
+        sim.steps
+    );
+    assert!(worst < 0.01, "energy error {worst}");
+    assert!(back < 1e-12, "not back at the start: {back}");
+}
