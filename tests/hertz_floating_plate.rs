@@ -20,10 +20,10 @@ struct Plate {
     /// Half-width of the plate over l.
     r_over_l: f64,
     layers: usize,
-    /// Elements along each in-plane axis of the quarter, geometrically graded.
-    n_plane: usize,
-    /// In-plane size of the element at the load over h.
+    /// In-plane size of the element at the load over h, growth factor, largest size over h.
     a0_over_h: f64,
+    growth: f64,
+    a_max_over_h: f64,
     hourglass: HourglassForm,
     q_h: f64,
     /// Centre deflection aimed at, over h.
@@ -51,35 +51,28 @@ impl Plate {
     }
 }
 
-/// Ratio r of the geometric grading with n elements, first size a0, total length len.
-fn grading(n: usize, a0: f64, len: f64) -> f64 {
-    let total = |r: f64| if (r - 1.0).abs() < 1e-12 { a0 * n as f64 } else { a0 * (r.powi(n as i32) - 1.0) / (r - 1.0) };
-    let (mut lo, mut hi) = (1.0, 2.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if total(mid) < len {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
+/// Node coordinates along x (and y) of the quarter: element sizes a0 g^i capped at a_max,
+/// scaled uniformly (by less than one element) to end at the half-width.
+fn stations(p: &Plate) -> Vec<f64> {
+    let len = p.r_over_l * p.l();
+    let mut x = vec![0.0];
+    let mut a = p.a0_over_h * H;
+    while *x.last().unwrap() < len - 0.5 * a {
+        x.push(x.last().unwrap() + a);
+        a = (a * p.growth).min(p.a_max_over_h * H);
     }
-    0.5 * (lo + hi)
+    let s = len / x.last().unwrap();
+    x.iter().map(|v| v * s).collect()
 }
 
 fn plate_mesh(p: &Plate) -> Mesh {
-    let n = p.n_plane;
-    let len = p.r_over_l * p.l();
-    let a0 = p.a0_over_h * H;
-    let r = grading(n, a0, len);
-    let at = |i: f64| {
-        let i = i.round() as i32;
-        if (r - 1.0).abs() < 1e-12 { a0 * i as f64 } else { a0 * (r.powi(i) - 1.0) / (r - 1.0) }
-    };
+    let at = stations(p);
+    let n = at.len() - 1;
     let draught = RHO_I / RHO_W * H;
     let mut m = mesh::block([0.0, 0.0, -draught], [n as f64, n as f64, H], [n, n, p.layers]).unwrap();
     for c in m.coords.iter_mut() {
-        c[0] = at(c[0]);
-        c[1] = at(c[1]);
+        c[0] = at[c[0].round() as usize];
+        c[1] = at[c[1].round() as usize];
     }
     m
 }
@@ -148,8 +141,9 @@ fn sweep() {
         l_over_h: 8.0,
         r_over_l: 5.0,
         layers: 4,
-        n_plane: 28,
         a0_over_h: 1.0,
+        growth: 1.0252,
+        a_max_over_h: 2.0,
         hourglass: HourglassForm::Stiffness,
         q_h: 0.1,
         w0_over_h: 0.02,
@@ -157,26 +151,30 @@ fn sweep() {
     let which = std::env::var("SWEEP").unwrap_or_default();
     let variants: Vec<(&str, Plate)> = vec![
         ("base", Plate { ..base }),
-        ("viscous", Plate { hourglass: HourglassForm::Viscous, ..base }),
-        ("R 4l", Plate { r_over_l: 4.0, n_plane: 22, ..base }),
-        ("a0 0.5h", Plate { a0_over_h: 0.5, n_plane: 34, ..base }),
-        ("l 10h", Plate { l_over_h: 10.0, n_plane: 34, ..base }),
-        ("6 layers", Plate { layers: 6, ..base }),
+        ("A", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 4.5, ..base }),
+        ("B", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.0, r_over_l: 4.0, ..base }),
+        ("C", Plate { a0_over_h: 0.5, growth: 1.15, a_max_over_h: 2.5, r_over_l: 4.5, ..base }),
+        ("D", Plate { a0_over_h: 0.25, growth: 1.12, a_max_over_h: 2.5, r_over_l: 4.5, ..base }),
+        ("E", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 5.5, ..base }),
+        ("F", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 4.5, w0_over_h: 0.01, ..base }),
+        ("H", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.0, r_over_l: 5.0, ..base }),
+        ("G", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 4.5, q_h: 0.05, ..base }),
     ];
     for (name, p) in variants {
         if !which.is_empty() && !which.split(',').any(|w| w == name) {
             continue;
         }
-        let r = grading(p.n_plane, p.a0_over_h * H, p.r_over_l * p.l());
+        let st = stations(&p);
+        let n = st.len() - 1;
         let t0 = std::time::Instant::now();
-        let t_end: f64 = std::env::var("TEND").ok().and_then(|s| s.parse().ok()).unwrap_or(4.0);
+        let t_end: f64 = std::env::var("TEND").ok().and_then(|s| s.parse().ok()).unwrap_or(3.5);
         let (w, dw, steps) = centre_deflection(&p, t_end, 2);
         println!(
-            "{name}: w = {w:.5e}, Hertz {:.5e}, ratio {:.4}, last-0.5s change {dw:.1e}, {steps} steps, grading {r:.4} (last {:.2} h), {} elements, {:.1} s",
+            "{name}: w = {w:.5e}, Hertz {:.5e}, ratio {:.4}, last-0.5s change {dw:.1e}, {steps} steps, {n} in-plane (last {:.2} h), {} elements, {:.1} s",
             p.hertz(),
             w / p.hertz(),
-            p.a0_over_h * r.powi(p.n_plane as i32 - 1),
-            p.n_plane * p.n_plane * p.layers,
+            st[n] - st[n - 1],
+            n * n * p.layers,
             t0.elapsed().as_secs_f64()
         );
     }

@@ -260,15 +260,26 @@ fn elastic_general_motion_and_back_conserves_energy() {
     // Stretch, shear and spin: up to 3 % strain over one leg.
     let grad = [[0.4, 0.6, -0.2], [0.2, -0.3, 0.4], [0.5, 0.1, 0.2]];
     let mut sim = Simulation::new(model(MaterialModel::Elastic(Elastic { bulk: K, shear: G }), grad, true), 1).unwrap();
-    let mut worst = 0.0f64;
-    let mut peak_internal = 0.0f64;
+    // energy.error() divides by the current energies, which go back to ~0 at the end of the
+    // cycle: the watchdog would stop the run there (see the report), so it is off here and
+    // the balance is asserted below.
+    sim.watchdog.max_energy_error = f64::INFINITY;
+    let imbalance = |sim: &Simulation| {
+        let e = sim.energy;
+        e.kinetic + e.internal + e.hourglass + e.eroded - e.initial_kinetic - e.external_work
+    };
+    let (mut worst, mut worst_abs, mut peak_internal, mut last_meaningful) = (0.0f64, 0.0f64, 0.0f64, 0.0);
     for leg in 0..2 {
         let t_end = (leg + 1) as f64 * t_leg;
         while sim.time < t_end - 1e-15 {
             sim.dt = sim.dt.min(t_end - sim.time);
             sim.step().unwrap();
-            worst = worst.max(sim.energy.error());
             peak_internal = peak_internal.max(sim.energy.internal);
+            worst_abs = worst_abs.max(imbalance(&sim).abs());
+            if sim.energy.internal >= 0.1 * peak_internal {
+                worst = worst.max(sim.energy.error());
+                last_meaningful = sim.time;
+            }
         }
         if leg == 0 {
             println!("(d) at the turn: {:?}, error {:.2e}", sim.energy, sim.energy.error());
@@ -279,13 +290,15 @@ fn elastic_general_motion_and_back_conserves_energy() {
     }
     let back = sim.displacement().iter().flatten().map(|a| a.abs()).fold(0.0, f64::max);
     println!(
-        "(d) back at t = {}: {:?}; worst energy error {worst:.2e}; peak internal {peak_internal:.4e} J, residual internal {:.3e} J; \
-         max displacement {back:.1e}; steps {}",
+        "(d) back at t = {}: {:?}; error() at the end {:.2e}; worst error() while E_int >= 10 % of its peak (to t = {last_meaningful:.4}) {worst:.2e}; \
+         worst |imbalance| {worst_abs:.3e} J = {:.2e} of the peak internal {peak_internal:.4e} J; max displacement {back:.1e}; steps {}",
         sim.time,
         sim.energy,
-        sim.energy.internal,
+        sim.energy.error(),
+        worst_abs / peak_internal,
         sim.steps
     );
     assert!(worst < 0.01, "energy error {worst}");
+    assert!(worst_abs < 0.01 * peak_internal, "energy imbalance {worst_abs} J");
     assert!(back < 1e-12, "not back at the start: {back}");
 }

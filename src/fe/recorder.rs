@@ -4,7 +4,7 @@
 //!   /case                   attrs: toml (resolved case), version
 //!   /time_history/columns   attr `names`: comma-separated; dataset `data` [rows, columns]
 //!   /mesh/coordinates       [nodes, 3] initial; /mesh/hexahedra [elements, 8] i64, 0-based
-//!   /frames/NNNN/           attr time; displacement, velocity [nodes, 3]; alive (u8),
+//!   /frames/NNNN/           attr time; coordinates, displacement, velocity [nodes, 3]; alive (1/0),
 //!                           plastic_strain, pressure, von_mises [elements]
 
 use std::path::{Path, PathBuf};
@@ -21,7 +21,7 @@ pub struct Recorder {
     dir: PathBuf,
 }
 
-const NODE_FIELDS: [(&str, usize); 2] = [("displacement", 3), ("velocity", 3)];
+const NODE_FIELDS: [(&str, usize); 3] = [(io::FRAME_COORDINATES, 3), ("displacement", 3), ("velocity", 3)];
 const CELL_FIELDS: [(&str, usize); 4] = [("alive", 1), ("plastic_strain", 1), ("pressure", 1), ("von_mises", 1)];
 
 impl Recorder {
@@ -80,10 +80,11 @@ impl Recorder {
         let n_el = sim.elements.len();
         let g = self.root.group_mut(&name);
         g.set_attr("time", Attr::F64(sim.time));
+        g.put(io::FRAME_COORDINATES, Dataset::f64(&[n_nodes, 3], sim.x.iter().flatten().copied().collect())?);
         g.put("displacement", Dataset::f64(&[n_nodes, 3], sim.displacement().into_iter().flatten().collect())?);
         g.put("velocity", Dataset::f64(&[n_nodes, 3], sim.v.iter().flatten().copied().collect())?);
         let els = &sim.elements;
-        g.put("alive", Dataset::u8(&[n_el], els.iter().map(|e| e.alive as u8).collect())?);
+        g.put("alive", Dataset::f64(&[n_el], els.iter().map(|e| if e.alive { 1.0 } else { 0.0 }).collect())?);
         g.put("plastic_strain", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.plastic_strain).collect())?);
         g.put("pressure", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.pressure).collect())?);
         g.put("von_mises", Dataset::f64(&[n_el], els.iter().map(|e| von_mises(&e.mp.deviator)).collect())?);
