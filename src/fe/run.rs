@@ -55,7 +55,8 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
 
     let end = case.run.end_time;
     let (frame_dt, history_dt) = (case.run.output_interval, case.run.history_interval);
-    let (mut next_frame, mut next_history) = (frame_dt, history_dt);
+    let (mut frame, mut next_history) = (1u64, history_dt);
+    let mut next_frame = frame_dt;
     let mut last_report = Instant::now();
     let mut failure = None;
     while sim.time < end * (1.0 - 1e-12) {
@@ -72,7 +73,8 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
         if sim.time >= next_frame * (1.0 - 1e-12) {
             rec.record_frame(&sim)?;
             rec.write(&sim)?;
-            next_frame += frame_dt;
+            frame += 1;
+            next_frame = frame as f64 * frame_dt;
         }
         if progress && last_report.elapsed().as_secs_f64() > 1.0 {
             report_progress(sim.time, end, wall.elapsed().as_secs_f64());
