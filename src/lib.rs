@@ -4,5 +4,6 @@
 //! (throughput harness).
 pub mod bench;
 pub mod case;
+pub mod empirical;
 pub mod fe;
 pub mod io;

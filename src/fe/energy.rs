@@ -1,7 +1,9 @@
 //! Energy bookkeeping (LS-DYNA GLSTAT quantities): kinetic, internal (stress and bulk
-//! viscosity work), hourglass, eroded (internal + hourglass energy of deleted elements)
-//! and the work of external forces (gravity, water, loads, support reactions, damping).
-//! Balance: E_kin + E_int + E_hg + E_eroded - E_kin(0) = W_ext.
+//! viscosity work), hourglass, eroded (internal + hourglass energy of deleted elements),
+//! contact (sliding-interface energy: penalty energy stored plus friction dissipated, = work
+//! of the rigid bodies' contact forces minus the contact work done on the ice) and the work of
+//! external forces (gravity, water, loads, support reactions, damping, and the drivers of the
+//! rigid bodies). Balance: E_kin + E_int + E_hg + E_eroded + E_contact - E_kin(0) = W_ext.
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct Energies {
@@ -9,6 +11,7 @@ pub struct Energies {
     pub internal: f64,
     pub hourglass: f64,
     pub eroded: f64,
+    pub contact: f64,
     pub external_work: f64,
     pub initial_kinetic: f64,
 }
@@ -16,7 +19,7 @@ pub struct Energies {
 impl Energies {
     /// Relative energy error |E - E0 - W_ext| / max(|W_ext|, E), 0 while nothing has happened.
     pub fn error(&self) -> f64 {
-        let total = self.kinetic + self.internal + self.hourglass + self.eroded;
+        let total = self.kinetic + self.internal + self.hourglass + self.eroded + self.contact;
         let scale = self.external_work.abs().max(total).max(self.initial_kinetic);
         if scale <= 0.0 {
             0.0

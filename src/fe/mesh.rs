@@ -200,6 +200,47 @@ pub fn block(origin: [f64; 3], size: [f64; 3], n: [usize; 3]) -> Result<Mesh, Me
     Ok(Mesh { coords, hexes, ..Default::default() })
 }
 
+/// Ice cone of base radius `radius` and height `height` standing on z = 0 with its axis on
+/// z, meshed with cubes of edge `h` (a voxel mesh: the bricks of the regular grid whose centre
+/// lies inside the cone). Uniform elements keep the time step at h/c everywhere; the surface is
+/// stair-stepped at the element scale, and the cross-section at depth d below the tip is pi d^2
+/// to within that scale. The base nodes are in the node set `base`.
+pub fn voxel_cone(radius: f64, height: f64, h: f64) -> Result<Mesh, MeshError> {
+    if !(radius > 0.0 && height > 0.0 && h > 0.0 && h < radius.min(height)) {
+        return Err(MeshError(format!("cone mesh needs 0 < h < min(radius, height); got r {radius}, height {height}, h {h}")));
+    }
+    let n_r = (radius / h).ceil() as usize;
+    let n_z = (height / h).round() as usize;
+    let n = 2 * n_r;
+    let grid = block([-(n_r as f64) * h, -(n_r as f64) * h, 0.0], [n as f64 * h, n as f64 * h, n_z as f64 * h], [n, n, n_z])?;
+    let inside = |c: [f64; 3]| (c[0] * c[0] + c[1] * c[1]).sqrt() <= radius * (1.0 - c[2] / height);
+    let keep: Vec<usize> = (0..grid.n_elements())
+        .filter(|&e| {
+            let x = grid.element_coords(e);
+            inside([0, 1, 2].map(|d| 0.125 * x.iter().map(|p| p[d]).sum::<f64>()))
+        })
+        .collect();
+    // Renumber the used nodes in grid order.
+    let mut new_id = vec![u32::MAX; grid.n_nodes()];
+    for &e in &keep {
+        for &n in &grid.hexes[e] {
+            new_id[n as usize] = 0;
+        }
+    }
+    let mut coords = Vec::new();
+    for (old, id) in new_id.iter_mut().enumerate() {
+        if *id == 0 {
+            *id = coords.len() as u32;
+            coords.push(grid.coords[old]);
+        }
+    }
+    let hexes = keep.iter().map(|&e| grid.hexes[e].map(|n| new_id[n as usize])).collect();
+    let mut mesh = Mesh { coords, hexes, ..Default::default() };
+    let base = mesh.nodes_where(|p| p[2].abs() < 1e-9 * h);
+    mesh.node_sets.insert("base".into(), base);
+    Ok(mesh)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -215,6 +256,17 @@ mod tests {
         let inc = m.incidence();
         assert_eq!(inc.slots.len(), 16);
         m.check().unwrap();
+    }
+
+    /// The voxel cone's volume approaches pi r^2 H / 3 as h -> 0 (within 5 % at r/h = 20).
+    #[test]
+    fn voxel_cone_volume() {
+        let m = voxel_cone(1.0, 1.0, 0.05).unwrap();
+        let v = m.n_elements() as f64 * 0.05f64.powi(3);
+        let exact = std::f64::consts::PI / 3.0;
+        assert!((v - exact).abs() < 0.05 * exact, "{v} vs {exact}");
+        m.check().unwrap();
+        assert!(!m.node_sets["base"].is_empty());
     }
 
     #[test]

@@ -1,4 +1,5 @@
 //! Explicit finite-element mode: a Lagrangian ice body of one-point 8-node bricks.
+pub mod contact;
 pub mod element;
 pub mod energy;
 pub mod hex8;
@@ -8,5 +9,6 @@ pub mod model;
 pub mod solver;
 pub mod water;
 pub mod recorder;
+pub mod rigid;
 pub mod run;
 pub mod scenario;

@@ -9,12 +9,14 @@
 
 use rayon::prelude::*;
 
+use crate::fe::contact::{self, ContactInput, RigidContact};
 use crate::fe::element::{self, ElementState, Event};
 use crate::fe::energy::Energies;
 use crate::fe::hex8::{self, Vec3};
 use crate::fe::material::Material;
 use crate::fe::mesh::{Face, Incidence, NO_ELEMENT};
 use crate::fe::model::{MaterialModel, Model};
+use crate::fe::rigid::RigidBody;
 
 /// Why a run stopped early.
 #[derive(Debug, Clone, PartialEq)]
@@ -84,6 +86,25 @@ pub struct Simulation {
     pub reactions: Vec<Vec3>,
     /// Elements deleted so far.
     pub eroded_count: usize,
+    /// Rigid bodies and the ice's contact interfaces with them (`add_rigid_body`).
+    pub rigid_bodies: Vec<RigidBody>,
+    pub contacts: Vec<RigidContact>,
+    /// Per body: contact area of the ice surface in the last step, m^2 (exterior face area
+    /// weighted by the fraction of its nodes in contact), and the number of nodes in contact.
+    pub contact_area: Vec<f64>,
+    pub contact_nodes_in_contact: Vec<usize>,
+    contact_nodes: Vec<u32>,
+    node_area: Vec<f64>,
+    node_volume: Vec<f64>,
+    tangential: Vec<Vec<Vec3>>,
+    f_contact: Vec<Vec3>,
+    f_contact_old: Vec<Vec3>,
+    in_contact: Vec<bool>,
+    /// Raw work accumulators: all external forces on the ice (contact included), contact
+    /// forces on the ice, and the drivers of the rigid bodies.
+    work_on_ice: f64,
+    work_contact_on_ice: f64,
+    work_drivers: f64,
     incidence: Incidence,
     faces: Vec<Face>,
     /// Faces with exactly one live element, oriented outward of it.
@@ -165,6 +186,20 @@ impl Simulation {
             watchdog: Watchdog::default(),
             reactions: vec![[0.0; 3]; model.velocity_bcs.len()],
             eroded_count: 0,
+            rigid_bodies: Vec::new(),
+            contacts: Vec::new(),
+            contact_area: Vec::new(),
+            contact_nodes_in_contact: Vec::new(),
+            contact_nodes: Vec::new(),
+            node_area: vec![0.0; n_nodes],
+            node_volume: vec![0.0; n_nodes],
+            tangential: Vec::new(),
+            f_contact: vec![[0.0; 3]; n_nodes],
+            f_contact_old: vec![[0.0; 3]; n_nodes],
+            in_contact: vec![false; n_nodes],
+            work_on_ice: 0.0,
+            work_contact_on_ice: 0.0,
+            work_drivers: 0.0,
             faces,
             exterior: Vec::new(),
             element_faces,
@@ -180,6 +215,11 @@ impl Simulation {
             model,
         };
         sim.apply_velocity_bcs(0.0);
+        for (e, st) in sim.elements.iter().enumerate() {
+            for &n in &sim.model.mesh.hexes[e] {
+                sim.node_volume[n as usize] += 0.125 * st.volume0;
+            }
+        }
         sim.rebuild_exterior();
         // Forces at t = 0 (zero increments), the first acceleration and the first step.
         let dt_min = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
@@ -188,6 +228,16 @@ impl Simulation {
         sim.energy.kinetic = sim.kinetic_energy();
         sim.energy.initial_kinetic = sim.energy.kinetic;
         Ok(sim)
+    }
+
+    /// Adds a rigid body and the ice's penalty contact with it (`contact.body` is set here).
+    pub fn add_rigid_body(&mut self, body: RigidBody, mut contact: RigidContact) {
+        contact.body = self.rigid_bodies.len();
+        self.rigid_bodies.push(body);
+        self.contacts.push(contact);
+        self.contact_area.push(0.0);
+        self.contact_nodes_in_contact.push(0);
+        self.tangential.push(vec![[0.0; 3]; self.x.len()]);
     }
 
     /// One explicit step of size `self.dt`.
@@ -211,8 +261,13 @@ impl Simulation {
                 },
             )
         });
+        let forces_old: Vec<(Vec3, Vec3)> = self.rigid_bodies.iter().map(|b| (b.force, b.moment)).collect();
+        for body in &mut self.rigid_bodies {
+            body.advance(dt);
+        }
         // 2. Forces and accelerations at t(n+1).
         std::mem::swap(&mut self.f_ext, &mut self.f_ext_old);
+        std::mem::swap(&mut self.f_contact, &mut self.f_contact_old);
         let dt_min = self.forces(dt)?;
         self.time = t_new;
         // 3. External work over the step (trapezoidal, dx = dt v(n+1/2)), full-step velocity,
@@ -220,15 +275,17 @@ impl Simulation {
         let (bcs, prescribed) = (&self.model.velocity_bcs, &self.prescribed);
         let (v, a, m) = (&mut self.v, &self.a, &self.mass);
         let (f_old, f_new) = (&self.f_ext_old, &self.f_ext);
-        let partial: Vec<(f64, f64)> = self.pool.install(|| {
+        let (fc_old, fc_new) = (&self.f_contact_old, &self.f_contact);
+        let partial: Vec<(f64, f64, f64)> = self.pool.install(|| {
             v.par_chunks_mut(NODE_CHUNK)
                 .enumerate()
                 .map(|(c, vs)| {
-                    let (mut work, mut kinetic) = (0.0, 0.0);
+                    let (mut work, mut contact_work, mut kinetic) = (0.0, 0.0, 0.0);
                     for (i, v) in vs.iter_mut().enumerate() {
                         let n = c * NODE_CHUNK + i;
                         for d in 0..3 {
                             work += dt * v[d] * 0.5 * (f_old[n][d] + f_new[n][d]);
+                            contact_work += dt * v[d] * 0.5 * (fc_old[n][d] + fc_new[n][d]);
                             v[d] = match prescribed[n][d] {
                                 FREE => v[d] + 0.5 * dt * a[n][d],
                                 b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_new),
@@ -236,14 +293,23 @@ impl Simulation {
                         }
                         kinetic += 0.5 * m[n] * hex8::dot(*v, *v);
                     }
-                    (work, kinetic)
+                    (work, contact_work, kinetic)
                 })
                 .collect()
         });
-        for (work, _) in &partial {
-            self.energy.external_work += work;
+        for (work, contact_work, _) in &partial {
+            self.work_on_ice += work;
+            self.work_contact_on_ice += contact_work;
         }
-        self.energy.kinetic = partial.iter().map(|p| p.1).sum();
+        // Work of the drivers of the rigid bodies: they balance the ice's contact force.
+        for (body, (f_old, m_old)) in self.rigid_bodies.iter().zip(&forces_old) {
+            let f = hex8::add(body.force, *f_old).map(|a| 0.5 * a);
+            let m = hex8::add(body.moment, *m_old).map(|a| 0.5 * a);
+            self.work_drivers -= dt * (hex8::dot(f, body.velocity) + hex8::dot(m, body.angular_velocity));
+        }
+        self.energy.contact = self.work_drivers - self.work_contact_on_ice;
+        self.energy.external_work = self.work_on_ice - self.work_contact_on_ice + self.work_drivers;
+        self.energy.kinetic = partial.iter().map(|p| p.2).sum();
         self.steps += 1;
         self.update_element_energies();
         self.dt = self.model.time_step_scale * dt_min;
@@ -298,10 +364,11 @@ impl Simulation {
                 water.add_face_drag(face, &self.x, &self.v, &mut self.f_ext);
             }
         }
+        self.contact_forces(dt);
         // Accelerations; on prescribed components the support supplies the reaction, which
         // counts as an external force.
         let (bcs, prescribed, alpha) = (&self.model.velocity_bcs, &self.prescribed, self.model.mass_damping);
-        let (v, a, reaction) = (&self.v, &mut self.a, &mut self.reaction);
+        let (v, a, reaction, mass) = (&self.v, &mut self.a, &mut self.reaction, &self.mass);
         let (f_int, f_ext) = (&self.f_int, &mut self.f_ext);
         self.pool.install(|| {
             a.par_iter_mut().zip(f_ext.par_iter_mut()).zip(reaction.par_iter_mut()).enumerate().for_each(
@@ -333,6 +400,59 @@ impl Simulation {
             self.reactions[b] = total;
         }
         Ok(dt_min)
+    }
+
+    /// Penalty contact of the ice surface with every rigid body: forces into `f_contact` and
+    /// `f_ext`, reactions, contact area and node count per body. No contact at t = 0 (the
+    /// mass-based stiffness needs a step).
+    fn contact_forces(&mut self, dt: f64) {
+        self.f_contact.iter_mut().for_each(|f| *f = [0.0; 3]);
+        if dt <= 0.0 {
+            return;
+        }
+        for (c, contact) in self.contacts.iter().enumerate() {
+            let body = &self.rigid_bodies[c];
+            let inp = ContactInput {
+                nodes: &self.contact_nodes,
+                x: &self.x,
+                v: &self.v,
+                mass: &self.mass,
+                area: &self.node_area,
+                volume: &self.node_volume,
+                bulk_modulus: self.model.material.as_dyn().bulk_modulus(),
+                dt,
+                dt_initial: self.dt_initial,
+            };
+            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c]));
+            let (mut force, mut moment, mut count) = ([0.0; 3], [0.0; 3], 0);
+            for (&n, nc) in self.contact_nodes.iter().zip(&result) {
+                let n = n as usize;
+                self.in_contact[n] = nc.depth > 0.0;
+                if nc.depth > 0.0 {
+                    count += 1;
+                    self.f_contact[n] = hex8::add(self.f_contact[n], nc.force);
+                    self.f_ext[n] = hex8::add(self.f_ext[n], nc.force);
+                    force = hex8::sub(force, nc.force);
+                    moment = hex8::sub(moment, hex8::cross(hex8::sub(self.x[n], body.position), nc.force));
+                }
+            }
+            let area: f64 = self
+                .exterior
+                .iter()
+                .map(|f| {
+                    let k = f.nodes.iter().filter(|&&n| self.in_contact[n as usize]).count();
+                    if k == 0 { 0.0 } else { face_area(f, &self.x) * k as f64 / 4.0 }
+                })
+                .sum();
+            for &n in &self.contact_nodes {
+                self.in_contact[n as usize] = false;
+            }
+            let body = &mut self.rigid_bodies[c];
+            body.force = force;
+            body.moment = moment;
+            self.contact_area[c] = area;
+            self.contact_nodes_in_contact[c] = count;
+        }
     }
 
     /// The parallel element loop. Returns (min dt_e, first inverted element, number failed).
@@ -384,6 +504,28 @@ impl Simulation {
                 }
                 _ => None,
             })
+            .collect();
+        // Contact nodes: nodes of the live surface, and nodes left without any live element
+        // (their mass remains and keeps interacting).
+        let mut live_elements = vec![0u32; self.x.len()];
+        for (e, st) in self.elements.iter().enumerate() {
+            if st.alive {
+                for &n in &self.model.mesh.hexes[e] {
+                    live_elements[n as usize] += 1;
+                }
+            }
+        }
+        self.node_area.iter_mut().for_each(|a| *a = 0.0);
+        let mut on_surface = vec![false; self.x.len()];
+        for f in &self.exterior {
+            let a = face_area(f, &self.x);
+            for &n in &f.nodes {
+                on_surface[n as usize] = true;
+                self.node_area[n as usize] += 0.25 * a;
+            }
+        }
+        self.contact_nodes = (0..self.x.len() as u32)
+            .filter(|&n| on_surface[n as usize] || (live_elements[n as usize] == 0 && self.mass[n as usize] > 0.0))
             .collect();
     }
 
@@ -516,6 +658,12 @@ fn element_loop<M: Material>(
             || (f64::INFINITY, None, 0),
             |a, b| (a.0.min(b.0), first_by_index(a.1, b.1), a.2 + b.2),
         )
+}
+
+fn face_area(f: &Face, x: &[Vec3]) -> f64 {
+    let n = f.nodes.map(|i| x[i as usize]);
+    let c = hex8::cross(hex8::sub(n[2], n[0]), hex8::sub(n[3], n[1]));
+    0.5 * hex8::dot(c, c).sqrt()
 }
 
 fn first_by_index(a: Option<(usize, f64)>, b: Option<(usize, f64)>) -> Option<(usize, f64)> {

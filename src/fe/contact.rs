@@ -1,0 +1,147 @@
+//! Penalty contact between the ice and rigid bodies (node-to-surface, eroding).
+//!
+//! Contact nodes are the nodes of the live exterior faces (faces with exactly one live
+//! element; re-derived whenever elements erode, so newly exposed ice is contacted at once),
+//! plus nodes whose elements have all eroded: their mass remains and keeps interacting
+//! (LS-DYNA MAT_013 remark, fe-algorithms.md section 1.2). A node inside a rigid body's closed
+//! surface is pushed out along the direction to its closest surface point with
+//! f_n = k d (d = penetration depth).
+//!
+//! Penalty stiffness (fe-algorithms.md section 3):
+//! - `Mass`: k = f m / dt0^2 (LS-DYNA SOFT=1-like with DTSTIF = 0, i.e. the initial time step
+//!   dt0; OpenRadioss TYPE25 k = m*/dt^2 with STFAC_MDT 0.1): time-step compatible
+//!   (omega dt = sqrt(f) < 2 keeps the node-spring stable while dt <= dt0), independent of the
+//!   ice modulus, and constant in time so that the penalty spring is conservative; the default
+//!   for ice, f = 0.1.
+//! - `Geometric`: k = f K A^2 / V (LS-DYNA SOFT=0, f about 0.1) with A the node's share of the
+//!   exterior face area and V its share of the element volume.
+//! Friction: Coulomb with mu = mu_d + (mu_s - mu_d) exp(-c |v_t|) (LS-DYNA FS, FD, DC), by an
+//! elastic predictor with the normal penalty stiffness and a return to mu |f_n|.
+
+use parry3d_f64::math::Vector;
+use parry3d_f64::query::PointQueryWithLocation;
+use rayon::prelude::*;
+
+use crate::fe::hex8::{add, dot, sub, Vec3};
+use crate::fe::rigid::RigidBody;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PenaltyStiffness {
+    Mass(f64),
+    Geometric(f64),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Friction {
+    pub static_coefficient: f64,
+    pub dynamic_coefficient: f64,
+    /// Exponential decay coefficient c, s/m.
+    pub decay: f64,
+}
+
+impl Friction {
+    pub fn coulomb(mu: f64) -> Self {
+        Friction { static_coefficient: mu, dynamic_coefficient: mu, decay: 0.0 }
+    }
+    pub fn coefficient(&self, slip_speed: f64) -> f64 {
+        self.dynamic_coefficient + (self.static_coefficient - self.dynamic_coefficient) * (-self.decay * slip_speed).exp()
+    }
+}
+
+/// A contact interface between the ice surface and one rigid body.
+#[derive(Debug, Clone)]
+pub struct RigidContact {
+    pub body: usize,
+    pub stiffness: PenaltyStiffness,
+    pub friction: Friction,
+    /// Deepest penetration searched for, m (also the broad-phase margin).
+    pub search_depth: f64,
+}
+
+/// Per-node contact result of one step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct NodeContact {
+    pub force: Vec3,
+    pub normal_force: f64,
+    pub depth: f64,
+}
+
+/// Everything a contact node needs, gathered by the solver.
+pub struct ContactInput<'a> {
+    pub nodes: &'a [u32],
+    pub x: &'a [Vec3],
+    pub v: &'a [Vec3],
+    pub mass: &'a [f64],
+    /// Node's share of the exterior face area and of the element volume (geometric stiffness).
+    pub area: &'a [f64],
+    pub volume: &'a [f64],
+    pub bulk_modulus: f64,
+    pub dt: f64,
+    /// The initial time step, for the mass-based stiffness.
+    pub dt_initial: f64,
+}
+
+/// Contact forces on the candidate nodes of one interface. `tangential` holds the friction
+/// state (elastic tangential force) per node and is updated. Returns one entry per input node.
+pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3]) -> Vec<NodeContact> {
+    let (lo, hi) = body.world_aabb(c.search_depth);
+    let inside_box = |p: &Vec3| (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d]);
+    inp.nodes
+        .par_iter()
+        .map(|&n| {
+            let n = n as usize;
+            let p = inp.x[n];
+            if !inside_box(&p) {
+                return (n, None);
+            }
+            let local = body.to_local(p);
+            let q = Vector::new(local[0], local[1], local[2]);
+            let hit = body.surface.project_local_point_and_get_location_with_max_dist(q, false, c.search_depth);
+            match hit {
+                Some((proj, (tri, _))) if proj.is_inside => {
+                    let to_surface = [proj.point.x - q.x, proj.point.y - q.y, proj.point.z - q.z];
+                    let depth = dot(to_surface, to_surface).sqrt();
+                    let local_normal = if depth > 1e-12 {
+                        to_surface.map(|a| a / depth)
+                    } else {
+                        let nrm = body.surface.triangle(tri).normal().unwrap_or(Vector::Z);
+                        [nrm.x, nrm.y, nrm.z]
+                    };
+                    (n, Some((depth, body.to_world_vector(local_normal))))
+                }
+                _ => (n, None),
+            }
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .map(|(n, hit)| match hit {
+            None => {
+                tangential[n] = [0.0; 3];
+                NodeContact::default()
+            }
+            Some((depth, normal)) => node_force(c, body, inp, n, depth, normal, &mut tangential[n]),
+        })
+        .collect()
+}
+
+fn node_force(c: &RigidContact, body: &RigidBody, inp: &ContactInput, n: usize, depth: f64, normal: Vec3, ft: &mut Vec3) -> NodeContact {
+    let k = match c.stiffness {
+        PenaltyStiffness::Mass(f) => f * inp.mass[n] / (inp.dt_initial * inp.dt_initial),
+        PenaltyStiffness::Geometric(f) => f * inp.bulk_modulus * inp.area[n] * inp.area[n] / inp.volume[n].max(1e-30),
+    };
+    let fn_mag = k * depth;
+    // Tangential slip velocity of the node relative to the body surface.
+    let v_rel = sub(inp.v[n], body.velocity_at(inp.x[n]));
+    let v_t = sub(v_rel, normal.map(|a| a * dot(v_rel, normal)));
+    // Elastic predictor: old tangential force rotated into the current tangent plane, minus
+    // k * slip increment; return onto the Coulomb cone.
+    let old_t = sub(*ft, normal.map(|a| a * dot(*ft, normal)));
+    let mut trial = sub(old_t, v_t.map(|a| a * k * inp.dt));
+    let limit = c.friction.coefficient(dot(v_t, v_t).sqrt()) * fn_mag;
+    let mag = dot(trial, trial).sqrt();
+    if mag > limit && mag > 0.0 {
+        trial = trial.map(|a| a * limit / mag);
+    }
+    *ft = trial;
+    NodeContact { force: add(normal.map(|a| a * fn_mag), trial), normal_force: fn_mag, depth }
+}
