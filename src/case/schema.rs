@@ -161,6 +161,8 @@ pub struct Fe {
     pub bulk_viscosity: BulkViscosity,
     pub material: FeMaterial,
     pub plate: PlateScenario,
+    pub cone: ConeScenario,
+    pub contact: ContactSettings,
     /// Largest relative energy-balance error before the run stops with a diagnosis, -.
     pub max_energy_error: f64,
 }
@@ -177,6 +179,8 @@ impl Default for Fe {
             bulk_viscosity: BulkViscosity::default(),
             material: FeMaterial::default(),
             plate: PlateScenario::default(),
+            cone: ConeScenario::default(),
+            contact: ContactSettings::default(),
             max_energy_error: 0.05,
         }
     }
@@ -191,6 +195,8 @@ pub enum Scenario {
     PlateBending,
     /// A block of ice.
     Block,
+    /// Ice cone crushed by a rigid plate: the ISO 19906 pressure-area check (see `ConeScenario`).
+    Cone,
 }
 
 /// What happens to a failed element.
@@ -340,6 +346,60 @@ impl Default for PlateScenario {
             push_length: 0.5,
         }
     }
+}
+
+/// Cone indentation (seed 002 section 2): an ice cone on a fixed base, crushed by a rigid
+/// square plate driven down along the cone axis.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ConeScenario {
+    /// Base radius, m.
+    pub radius: f64,
+    /// Height, m.
+    pub height: f64,
+    /// Initial gap between the plate and the tip, m.
+    pub gap: f64,
+    /// Plate speed, m/s.
+    pub speed: f64,
+    /// Edge length of the square plate, m.
+    pub plate_size: f64,
+}
+
+impl Default for ConeScenario {
+    fn default() -> Self {
+        Self { radius: 5.0, height: 5.0, gap: 0.001, speed: 10.0, plate_size: 10.0 }
+    }
+}
+
+/// Penalty contact between the ice and rigid bodies.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ContactSettings {
+    pub stiffness: PenaltyForm,
+    /// Penalty factor f, - (0.1: LS-DYNA SLSFAC / OpenRadioss STFAC_MDT default).
+    pub penalty_factor: f64,
+    /// Static and dynamic Coulomb coefficients; absent = `ice.friction`.
+    pub static_friction: Option<f64>,
+    pub dynamic_friction: Option<f64>,
+    /// Exponential decay coefficient of the friction with slip speed, s/m (LS-DYNA DC).
+    pub decay: f64,
+}
+
+impl Default for ContactSettings {
+    fn default() -> Self {
+        Self { stiffness: PenaltyForm::default(), penalty_factor: 0.1, static_friction: None, dynamic_friction: None, decay: 0.0 }
+    }
+}
+
+/// Penalty stiffness form.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum PenaltyForm {
+    /// k = f m / dt0^2 (LS-DYNA SOFT=1-like).
+    #[default]
+    Mass,
+    /// k = f K A^2 / V (LS-DYNA SOFT=0).
+    Geometric,
 }
 
 impl Case {

@@ -21,6 +21,20 @@ pub(crate) fn validate(case: &Case, base_dir: &Path, origins: &Origins) -> Resul
     if case.fe.scenario == Scenario::PlateBending {
         plate_fits(&c, &case.fe)?;
     }
+    if case.fe.scenario == Scenario::Cone {
+        cone_fits(&c, &case.fe)?;
+    }
+    Ok(())
+}
+
+/// The cone needs several elements across its radius and height.
+fn cone_fits(c: &Checker, fe: &Fe) -> Result<(), CaseError> {
+    for (other, side) in [("fe.cone.radius", fe.cone.radius), ("fe.cone.height", fe.cone.height)] {
+        if fe.element_size >= 0.5 * side {
+            let message = format!("fe.element_size = {}: must be < half of {other} = {} m", num(fe.element_size), num(side));
+            return Err(c.cross_error("fe.element_size", other, message));
+        }
+    }
     Ok(())
 }
 
@@ -131,7 +145,20 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("fe.plate.width", p.width, Gt(0.0), Hi::Any, "m"),
         ("fe.plate.push_speed", p.push_speed, Ge(0.0), Hi::Any, "m/s"),
         ("fe.plate.push_length", p.push_length, Gt(0.0), Hi::Any, "m"),
+        ("fe.cone.radius", fe.cone.radius, Gt(0.0), Hi::Any, "m"),
+        ("fe.cone.height", fe.cone.height, Gt(0.0), Hi::Any, "m"),
+        ("fe.cone.gap", fe.cone.gap, Ge(0.0), Hi::Any, "m"),
+        ("fe.cone.speed", fe.cone.speed, Ge(0.0), Hi::Any, "m/s"),
+        ("fe.cone.plate_size", fe.cone.plate_size, Gt(0.0), Hi::Any, "m"),
+        // sqrt(f) < 2 keeps a node on its penalty spring stable; 1 is already stiff.
+        ("fe.contact.penalty_factor", fe.contact.penalty_factor, Gt(0.0), Le(1.0), ""),
+        ("fe.contact.decay", fe.contact.decay, Ge(0.0), Hi::Any, "s/m"),
     ];
+    for (key, mu) in [("fe.contact.static_friction", fe.contact.static_friction), ("fe.contact.dynamic_friction", fe.contact.dynamic_friction)] {
+        if let Some(mu) = mu {
+            list.push((key, mu, Ge(0.0), Le(1.0), ""));
+        }
+    }
     if let Some(density) = m.density {
         list.push(("fe.material.density", density, Gt(0.0), Le(1e5), "kg/m^3"));
     }

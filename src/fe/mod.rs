@@ -8,6 +8,7 @@ pub mod mesh;
 pub mod model;
 pub mod solver;
 pub mod water;
+pub mod pressure_area;
 pub mod recorder;
 pub mod rigid;
 pub mod run;

@@ -28,7 +28,7 @@ impl Recorder {
     pub fn new(sim: &Simulation, dir: &Path, case_toml: &str) -> Result<Recorder, IoError> {
         let mut columns: Vec<String> = [
             "time", "dt", "kinetic_energy", "internal_energy", "hourglass_energy", "eroded_energy",
-            "external_work", "energy_error", "eroded_elements",
+            "contact_energy", "external_work", "energy_error", "eroded_elements",
         ]
         .map(String::from)
         .to_vec();
@@ -36,6 +36,15 @@ impl Recorder {
             for c in ["x", "y", "z"] {
                 columns.push(format!("reaction_{}_{c}", bc.name));
             }
+        }
+        for body in &sim.rigid_bodies {
+            for quantity in ["force", "moment", "position"] {
+                for c in ["x", "y", "z"] {
+                    columns.push(format!("{}_{quantity}_{c}", body.name));
+                }
+            }
+            columns.push(format!("{}_contact_area", body.name));
+            columns.push(format!("{}_contact_nodes", body.name));
         }
         let mut root = Group::default();
         let case = root.group_mut("case");
@@ -59,12 +68,20 @@ impl Recorder {
             e.internal,
             e.hourglass,
             e.eroded,
+            e.contact,
             e.external_work,
             e.error(),
             sim.eroded_count as f64,
         ]);
         for r in &sim.reactions {
             self.rows.extend_from_slice(r);
+        }
+        for (b, body) in sim.rigid_bodies.iter().enumerate() {
+            self.rows.extend_from_slice(&body.force);
+            self.rows.extend_from_slice(&body.moment);
+            self.rows.extend_from_slice(&body.position);
+            self.rows.push(sim.contact_area[b]);
+            self.rows.push(sim.contact_nodes_in_contact[b] as f64);
         }
     }
 

@@ -42,9 +42,12 @@ impl From<crate::io::IoError> for RunError {
 pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_json::Value, RunError> {
     let case = &loaded.case;
     let wall = Instant::now();
-    let model = scenario::build(case).map_err(|e| RunError::Setup(e.to_string()))?;
+    let setup = scenario::build(case).map_err(|e| RunError::Setup(e.to_string()))?;
     let threads = case.run.threads;
-    let mut sim = Simulation::new(model, threads).map_err(|e| RunError::Setup(e.to_string()))?;
+    let mut sim = Simulation::new(setup.model, threads).map_err(|e| RunError::Setup(e.to_string()))?;
+    for (body, contact) in setup.bodies {
+        sim.add_rigid_body(body, contact);
+    }
     sim.watchdog = Watchdog { max_energy_error: case.fe.max_energy_error, ..Watchdog::default() };
     std::fs::create_dir_all(out_dir)
         .map_err(|e| RunError::Setup(format!("cannot create output directory {}: {e}", out_dir.display())))?;
@@ -115,6 +118,7 @@ fn summary(
     let threads = if threads == 0 { rayon::current_num_threads() } else { threads };
     let push = rec.column("reaction_pushed_z").unwrap_or_default();
     let push_max = push.iter().map(|f| -f).fold(0.0f64, f64::max);
+    let pressure_area = sim.rigid_bodies.first().and_then(|b| body_pressure_area(rec, &b.name, b.velocity)).map(|p| p.to_json());
     json!({
         "mode": "fe",
         "title": loaded.case.title,
@@ -137,11 +141,33 @@ fn summary(
             "internal_J": e.internal,
             "hourglass_J": e.hourglass,
             "eroded_J": e.eroded,
+            "contact_J": e.contact,
             "external_work_J": e.external_work,
             "initial_kinetic_J": e.initial_kinetic,
         },
         "energy_error": e.error(),
         "hourglass_to_internal": if e.internal > 0.0 { e.hourglass / e.internal } else { 0.0 },
         "push_force_max_N": push_max,
+        "pressure_area": pressure_area,
     })
+}
+
+/// Pressure-area samples of a body from the time history: penetration counted from the first
+/// contact along the body's velocity, force along the velocity, contact area; binned by 0.05 m.
+fn body_pressure_area(rec: &Recorder, name: &str, velocity: [f64; 3]) -> Option<crate::fe::pressure_area::PressureArea> {
+    let speed = crate::fe::hex8::dot(velocity, velocity).sqrt();
+    if speed == 0.0 {
+        return None;
+    }
+    let dir = velocity.map(|v| v / speed);
+    let col = |q: &str| rec.column(&format!("{name}_{q}"));
+    let (fx, fy, fz) = (col("force_x")?, col("force_y")?, col("force_z")?);
+    let (px, py, pz) = (col("position_x")?, col("position_y")?, col("position_z")?);
+    let area = col("contact_area")?;
+    let travel: Vec<f64> = (0..px.len()).map(|k| (px[k] - px[0]) * dir[0] + (py[k] - py[0]) * dir[1] + (pz[k] - pz[0]) * dir[2]).collect();
+    let first = (0..area.len()).find(|&k| area[k] > 0.0)?;
+    let samples: Vec<(f64, f64, f64)> = (first..travel.len())
+        .map(|k| (travel[k] - travel[first], -(fx[k] * dir[0] + fy[k] * dir[1] + fz[k] * dir[2]), area[k]))
+        .collect();
+    Some(crate::fe::pressure_area::binned(&samples, 0.05))
 }

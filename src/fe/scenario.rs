@@ -7,11 +7,17 @@
 //! act; the ice is the seed 002 Table 3 material unless the case says otherwise.
 //! `block`: the same ice body without water, its bottom fixed and its whole top pressed down at
 //! `push_speed` (uniaxial compression between rigid platens: yield, crushing and erosion).
+//! `cone`: the cone-indentation check of seed 002 section 2: an ice cone (`fe.cone`, voxel
+//! mesh of `fe.element_size` cubes, base nodes fixed) crushed by a rigid square plate that
+//! starts `gap` above the tip and moves down the axis at `speed`, with eroding penalty contact
+//! (`fe.contact`). No water.
 
-use crate::case::{Case, Erosion, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, Scenario};
+use crate::case::{Case, Erosion, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
+use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure};
-use crate::fe::mesh::{block, MeshError};
+use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError};
+use crate::fe::rigid::RigidBody;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
 use crate::fe::water::Water;
 
@@ -51,7 +57,51 @@ fn divisions(length: f64, element_size: f64) -> usize {
     ((length / element_size).round() as usize).max(1)
 }
 
-pub fn build(case: &Case) -> Result<Model, MeshError> {
+/// A model with the rigid bodies it is in contact with.
+pub struct Setup {
+    pub model: Model,
+    pub bodies: Vec<(RigidBody, RigidContact)>,
+}
+
+pub fn build(case: &Case) -> Result<Setup, MeshError> {
+    match case.fe.scenario {
+        Scenario::PlateBending | Scenario::Block => Ok(Setup { model: plate_or_block(case)?, bodies: Vec::new() }),
+        Scenario::Cone => cone(case),
+    }
+}
+
+/// The contact interface of the case (`fe.contact`; friction defaults to `ice.friction`).
+pub fn contact(case: &Case, search_depth: f64) -> RigidContact {
+    let c = &case.fe.contact;
+    let stat = c.static_friction.unwrap_or(case.ice.friction);
+    RigidContact {
+        body: 0,
+        stiffness: match c.stiffness {
+            PenaltyForm::Mass => PenaltyStiffness::Mass(c.penalty_factor),
+            PenaltyForm::Geometric => PenaltyStiffness::Geometric(c.penalty_factor),
+        },
+        friction: Friction { static_coefficient: stat, dynamic_coefficient: c.dynamic_friction.unwrap_or(stat), decay: c.decay },
+        search_depth,
+    }
+}
+
+fn cone(case: &Case) -> Result<Setup, MeshError> {
+    let (cone, h) = (&case.fe.cone, case.fe.element_size);
+    let mesh = voxel_cone(cone.radius, cone.height, h)?;
+    let tip = mesh.coords.iter().map(|p| p[2]).fold(f64::NEG_INFINITY, f64::max);
+    let base = mesh.node_sets.get("base").cloned().unwrap_or_default();
+    let mut model = ice_model(case, mesh);
+    model.velocity_bcs.push(VelocityBc::fixed("base", base));
+    // The plate is a box two elements thick: deeper than the contact search depth (one
+    // element), so a node inside it is always found on the side it entered.
+    let half_thickness = 2.0 * h;
+    let half = 0.5 * cone.plate_size;
+    let mut plate = RigidBody::cuboid("plate", [0.0, 0.0, tip + cone.gap + half_thickness], [half, half, half_thickness])
+        .map_err(|e| MeshError(e.to_string()))?;
+    plate.velocity = [0.0, 0.0, -cone.speed];
+    Ok(Setup { model, bodies: vec![(plate, contact(case, h))] })
+}
+fn plate_or_block(case: &Case) -> Result<Model, MeshError> {
     let plate = &case.fe.plate;
     let h = case.ice.thickness;
     let rho_i = case.ice_density_fe();
@@ -90,12 +140,6 @@ pub fn build(case: &Case) -> Result<Model, MeshError> {
         ramp_time: PUSH_RAMP_TIME,
     });
     Ok(Model {
-        mesh,
-        material: material(case),
-        density: rho_i,
-        kernel: kernel(case),
-        time_step_scale: case.fe.time_step_scale,
-        gravity: [0.0, 0.0, -case.run.gravity],
         water: floating.then_some(Water {
             density: case.water.density,
             level: case.water.level,
@@ -103,8 +147,23 @@ pub fn build(case: &Case) -> Result<Model, MeshError> {
             drag_coefficient: case.water.drag_coefficient,
         }),
         velocity_bcs,
+        ..ice_model(case, mesh)
+    })
+}
+
+/// An ice body of the case's material and kernel settings, with gravity and nothing else.
+fn ice_model(case: &Case, mesh: Mesh) -> Model {
+    Model {
+        mesh,
+        material: material(case),
+        density: case.ice_density_fe(),
+        kernel: kernel(case),
+        time_step_scale: case.fe.time_step_scale,
+        gravity: [0.0, 0.0, -case.run.gravity],
+        water: None,
+        velocity_bcs: Vec::new(),
         loads: Vec::new(),
         mass_damping: 0.0,
         initial_velocity: [0.0; 3],
-    })
+    }
 }
