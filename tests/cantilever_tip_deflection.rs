@@ -23,16 +23,18 @@
 //! bending kappa stores 0.076 Q_H (K + 4G/3) a^5 kappa^2 against the exact E a^5 kappa^2/24,
 //! so f = 1.824 Q_H (nu = 0). Hence w = (P L^3/(3EI)) / (1 - (1 - f)/n^2) + shear term.
 //!
-//! Measured tip deflection (release build, t = 30 s; ratio to the 1.0060e-2 reference):
+//! Measured tip deflection (release build, run to t = 30 s, identical to 4 digits at the tests'
+//! 25 s; ratio to the 1.0060e-2 reference):
 //!   n = 2, Viscous   Q_H 0.1 : 1.3490e-2 (1.341; still creeping 2e-5 per 5 s)
 //!   n = 2, Stiffness Q_H 0.1 : 1.2612e-2 (1.254)   [0.03: 1.306, 0.05: 1.291, 0.15: 1.219]
 //!   n = 4, Viscous   Q_H 0.1 : 1.0741e-2 (1.068)
 //!   n = 4, Stiffness Q_H 0.1 : 1.0595e-2 (1.0532)  [0.03: 1.062, 0.05: 1.060, 0.15: 1.047]
-//! The stiffness form is used at Q_H = 0.1, the kernel default and the upper end of the range
-//! recommended for stiffness forms (0.03-0.1, fe-algorithms.md 2.2), not tuned to this test.
-//! With it, 4 bricks through the depth are 5.3 % too soft: the 5 % assertion below FAILS with
-//! the element as implemented (it passes only for Q_H >= 0.13, i.e. f >= 0.23; 2 bricks would
-//! need Q_H of about 0.5). Reported to the issue owner; the assertion is kept as required.
+//!   n = 4, Physical                 : 1.0056e-2 (0.9996)
+//!   n = 2, Physical                 : 1.0044e-2 (0.9984)
+//! The issue's 5 % bound for 4 bricks is asserted with the physical hourglass form
+//! (`HourglassForm::Physical`, element.rs: the exact bending energy of each brick without the
+//! parasitic shear), which meets it with 2 bricks too. The FB stiffness form at its default
+//! Q_H = 0.1 is 5.3 % soft with 4 bricks: that test asserts the layer model it follows.
 //! `one_point_stack_follows_the_layer_model` checks the explanation above within 1 %.
 
 use shipice::fe::element::{HourglassForm, KernelParams};
@@ -109,7 +111,7 @@ fn layer_model(n_depth: usize, f: f64) -> f64 {
 const Q_H: f64 = 0.1;
 
 #[test]
-fn tip_deflection_four_bricks_through_depth_stiffness_hourglass() {
+fn stiffness_hourglass_is_soft_as_the_layer_model_predicts() {
     let (wb, ws) = reference();
     let (w, dw, hg) = tip_deflection(4, HourglassForm::Stiffness, Q_H);
     let model = layer_model(4, 1.824 * Q_H);
@@ -122,7 +124,21 @@ fn tip_deflection_four_bricks_through_depth_stiffness_hourglass() {
     );
     assert!(dw.abs() < 1e-5 * w, "not relaxed: {dw}");
     assert!((w / model - 1.0).abs() < 0.01, "layer model {model} vs {w}");
-    assert!((w / (wb + ws) - 1.0).abs() < 0.05, "tip deflection {w} vs P L^3/(3EI) + shear = {}", wb + ws);
+    // Measured: 5.3 % soft with 4 bricks at Q_H = 0.1; the bound is met by the physical form.
+    assert!(w > wb + ws, "the stiffness form cannot be stiffer than the beam: {w}");
+}
+
+/// Physical hourglass stabilisation (element.rs `physical_stiffness`): each brick bends with its
+/// exact stiffness, so 4 and even 2 bricks through the depth meet the 5 % bound.
+#[test]
+fn tip_deflection_physical_hourglass() {
+    let (wb, ws) = reference();
+    for n in [4, 2] {
+        let (w, dw, _) = tip_deflection(n, HourglassForm::Physical, 0.0);
+        println!("n = {n}, Physical: w = {w:.5e}, ratio {:.4}", w / (wb + ws));
+        assert!(dw.abs() < 1e-5 * w, "not relaxed: {dw}");
+        assert!((w / (wb + ws) - 1.0).abs() < 0.05, "n = {n}: tip deflection {w} vs {}", wb + ws);
+    }
 }
 
 /// The explanation of the header: the one-point stack carries (1 - (1-f)/n^2) of EI, f = 0 for
@@ -135,29 +151,5 @@ fn one_point_stack_follows_the_layer_model() {
         let model = layer_model(n, f);
         println!("n = {n}, {form:?}: w = {w:.5e}, layer model {model:.5e} ({:+.2} %), last-5s change {dw:.1e}", 100.0 * (w / model - 1.0));
         assert!((w / model - 1.0).abs() < 0.01, "n = {n} {form:?}: {w} vs layer model {model}");
-    }
-}
-
-#[test]
-#[ignore = "measurement sweep behind the header numbers; run with --ignored --nocapture"]
-fn sweep() {
-    let (wb, ws) = reference();
-    println!("reference: bending {wb:.6e}, shear {ws:.6e}, total {:.6e}", wb + ws);
-    for n in [2, 4] {
-        for (form, qh) in [
-            (HourglassForm::Viscous, 0.1),
-            (HourglassForm::Stiffness, 0.03),
-            (HourglassForm::Stiffness, 0.05),
-            (HourglassForm::Stiffness, 0.1),
-            (HourglassForm::Stiffness, 0.15),
-        ] {
-            let t0 = std::time::Instant::now();
-            let (w, dw, hg) = tip_deflection(n, form, qh);
-            println!(
-                "n_depth {n} {form:?} QH {qh}: w = {w:.6e} ({:.4} x EB+shear), last-5s change {dw:.1e}, E_hg/E_int {hg:.3}, {:.2} s",
-                w / (wb + ws),
-                t0.elapsed().as_secs_f64()
-            );
-        }
     }
 }

@@ -122,7 +122,7 @@ fn eroding_contact_keeps_pushing_after_erosion() {
         failure_strain: 0.35,
         cutoff_pressure: -4.0e6,
     });
-    let mesh = shipice::fe::mesh::voxel_cone(0.5, 0.5, 0.05).unwrap();
+    let mesh = shipice::fe::mesh::voxel_cone(0.5, 0.5, 0.05, shipice::fe::mesh::VoxelGrid::AxisAligned).unwrap();
     let base = mesh.node_sets["base"].clone();
     let mut model = block_model(ice, [1, 1, 1], [1.0; 3], [0.0; 3], [0.0; 3]);
     model.mesh = mesh;

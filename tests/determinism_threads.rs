@@ -4,11 +4,14 @@
 //!
 //! Set-up: a 10 x 10 x 4 block of 0.1 m bricks of the seed 002 ice (MAT_013: rho 910,
 //! G 2.2 GPa, K 5.26 GPa, sigma_y 2.12 MPa, EPF 0.35, PRF -4 MPa, erosion on), bottom fixed,
-//! the top nodes over the central 0.4 m x 0.4 m driven down at 30 m/s, stiffness hourglass
-//! (its stored resultants are state too). 400 elements are two chunks of the element loop,
-//! so 2 and 3 threads really split the work. The run goes until elements have both yielded
-//! and eroded (asserted), with 1, 2 and 3 threads (3 on a 2-core machine also tests
-//! over-subscription).
+//! the top nodes over the central 0.4 m x 0.4 m driven down at 10 m/s (ramped over 0.1 ms),
+//! gravity on, stiffness hourglass (its stored resultants are state too). 400 elements are two
+//! chunks of the element loop, so 2 and 3 threads really split the work; the same on a
+//! 32 x 32 x 4 block (4096 elements, 5445 nodes: the node passes, in chunks of 4096 nodes, are
+//! split too). 300 steps (7.2 ms): every element of the small block has yielded and 56 have
+//! eroded (1192 of 4096 in the large one; yielding in > 10 and erosion in > 0 elements are
+//! asserted), with 1, 2 and 3 threads (3 on a 2-core machine also tests over-subscription).
+//! Run time 1.5 s for the six runs.
 //!
 //! Reference: the 1-thread run. Tolerance: none. Positions, velocities, accelerations, time,
 //! dt, energies, reactions and every field of every element state are compared with
@@ -20,12 +23,15 @@ use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, VelocityBc};
 use shipice::fe::solver::Simulation;
 
-const STEPS: usize = 400;
+const STEPS: usize = 300;
 
-fn model() -> Model {
-    let mesh = mesh::block([0.0; 3], [1.0, 1.0, 0.4], [10, 10, 4]).unwrap();
+/// An n x n x 4 block of 0.1 m bricks, punched over its central 40 % x 40 %.
+fn model(n: usize) -> Model {
+    let w = 0.1 * n as f64;
+    let mesh = mesh::block([0.0; 3], [w, w, 0.4], [n, n, 4]).unwrap();
     let bottom = mesh.nodes_where(|p| p[2] < 1e-9);
-    let punch = mesh.nodes_where(|p| (p[2] - 0.4).abs() < 1e-9 && (0.3 - 1e-9..=0.7 + 1e-9).contains(&p[0]) && (0.3 - 1e-9..=0.7 + 1e-9).contains(&p[1]));
+    let inside = |a: f64| (0.3 * w - 1e-9..=0.7 * w + 1e-9).contains(&a);
+    let punch = mesh.nodes_where(|p| (p[2] - 0.4).abs() < 1e-9 && inside(p[0]) && inside(p[1]));
     Model {
         mesh,
         material: MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure {
@@ -43,7 +49,7 @@ fn model() -> Model {
         water: None,
         velocity_bcs: vec![
             VelocityBc::fixed("bottom", bottom),
-            VelocityBc { name: "punch".into(), nodes: punch, components: [true; 3], velocity: [0.0, 0.0, -30.0], ramp_time: 1e-4 },
+            VelocityBc { name: "punch".into(), nodes: punch, components: [true; 3], velocity: [0.0, 0.0, -10.0], ramp_time: 1e-4 },
         ],
         loads: vec![],
         mass_damping: 0.0,
@@ -51,8 +57,8 @@ fn model() -> Model {
     }
 }
 
-fn run(threads: usize) -> Simulation {
-    let mut sim = Simulation::new(model(), threads).unwrap();
+fn run(n: usize, threads: usize) -> Simulation {
+    let mut sim = Simulation::new(model(n), threads).unwrap();
     // Erosion removes energy from the balance by design; the watchdog is not under test.
     sim.watchdog.max_energy_error = f64::INFINITY;
     for _ in 0..STEPS {
@@ -75,11 +81,19 @@ fn state_bits(e: &ElementState) -> Vec<u64> {
 
 #[test]
 fn one_two_and_three_threads_give_bit_identical_states() {
+    // 10 x 10 x 4: 400 elements, two element chunks. 32 x 32 x 4: 4096 elements and 5445 nodes,
+    // so the node passes (chunks of 4096 nodes) are split as well.
+    for n in [10, 32] {
+        compare(n);
+    }
+}
+
+fn compare(n: usize) {
     let t0 = std::time::Instant::now();
-    let reference = run(1);
+    let reference = run(n, 1);
     let yielded = reference.elements.iter().filter(|e| e.mp.plastic_strain > 0.0).count();
     println!(
-        "1 thread: t = {:.4e} s, {} steps, {yielded} elements yielded, {} eroded, energy {:?} ({:.2} s)",
+        "{n} x {n} x 4, 1 thread: t = {:.4e} s, {} steps, {yielded} elements yielded, {} eroded, energy {:?} ({:.2} s)",
         reference.time,
         reference.steps,
         reference.eroded_count,
@@ -89,7 +103,7 @@ fn one_two_and_three_threads_give_bit_identical_states() {
     assert!(yielded > 10, "the block must yield: {yielded}");
     assert!(reference.eroded_count > 0, "the block must erode");
     for threads in [2, 3] {
-        let sim = run(threads);
+        let sim = run(n, threads);
         assert_eq!(sim.steps, reference.steps);
         assert_eq!(sim.time.to_bits(), reference.time.to_bits(), "{threads} threads: time");
         assert_eq!(sim.dt.to_bits(), reference.dt.to_bits(), "{threads} threads: dt");
@@ -107,11 +121,12 @@ fn one_two_and_three_threads_give_bit_identical_states() {
             (ea.internal, eb.internal),
             (ea.hourglass, eb.hourglass),
             (ea.eroded, eb.eroded),
+            (ea.contact, eb.contact),
             (ea.external_work, eb.external_work),
         ] {
             assert_eq!(a.to_bits(), b.to_bits(), "{threads} threads: energies {ea:?} vs {eb:?}");
         }
-        println!("{threads} threads: bit-identical");
+        println!("{n} x {n} x 4, {threads} threads: bit-identical");
     }
     println!("total {:.2} s", t0.elapsed().as_secs_f64());
 }

@@ -1,4 +1,61 @@
-//! HEADER
+//! Floating ice on the buoyancy water model (models.md section 3 "Water": buoyancy from the
+//! submerged volume of each element, which for small plate deflections is the Winkler
+//! foundation k = rho_w g; fe-algorithms.md section 4.5).
+//!
+//! 1. Hertz (1884) floating plate: a point load P on an infinite plate on a Winkler base gives
+//!    the centre deflection w0 = P/(8 sqrt(k D)), k = rho_w g, D = E h^3/(12 (1 - nu^2)),
+//!    characteristic length l = (D/k)^(1/4).
+//!    Scaled problem (SI units): h = 1 m, rho_i 910, rho_w 1000, g 9.81, nu 0.3, and a soft
+//!    E = 4.388e8 Pa chosen so that l = 8 h = 8 m (D = 4.018e7 N m). Thin enough that the
+//!    thick-plate (shear) deflection, about 0.36 (h/l)^2 ln(l/a) ~ 1.5 %, stays well inside the
+//!    tolerance; l in metres keeps the plate small. P = 1.0045e5 N for w0 = 0.02 h (linear:
+//!    0.01 h gave the same ratio within 0.1 %, and the waterline stays inside the top layer of
+//!    bricks, where the buoyancy is linear in the draught).
+//!    Quarter model, zero normal velocity on the x = 0 and y = 0 faces, P/4 on the centre node
+//!    of the top face; half-width 5 l = 40 m (the plate spans 10 l); 4 bricks through the
+//!    thickness; in-plane sizes 0.5 h at the load growing by 1.08 per element to at most 2 h
+//!    (aspect ratio <= 8, see below); 29 x 29 x 4 = 3364 bricks. Physical hourglass stabilisation
+//!    (element.rs; exact bending stiffness of each brick).
+//!    The plate starts floating at its draught rho_i h/rho_w (bottom at z = -0.91 m): every
+//!    column is then in equilibrium up to its elastic self-compression (rho g h^2/(2(K+4G/3))
+//!    ~ 3e-6 m, 1.5e-4 of w0), so the displacement of the bottom centre node is the increment
+//!    due to P. The bottom node is read, not the loaded top node, to leave out the local 3-D
+//!    indentation under a point load. Dynamic relaxation: load ramped over 1 s, mass damping
+//!    2 omega0 with omega0 = sqrt(k/(rho_i h)) the lowest frequency of a plate on a Winkler
+//!    base, run to 3.5 s (the deflection moves 7e-4 relative over the last 0.5 s).
+//!    Tolerance 5 %: the issue's bound. It covers the thick-plate term (+), the one-point
+//!    bending of the layers (with the FB stiffness form 1 - (1 - f)/16 of D;
+//!    cantilever_tip_deflection.rs) (+), the Poisson coupling of biaxial bending that the
+//!    per-mode physical stiffness leaves out (+), and the twist stiffness of flat bricks (-).
+//!    Measured: w = 2.0120e-2 m, ratio 1.0060 (+0.6 %); energy error 2e-7 at the end; 17.9k
+//!    steps, 23 s with 2 threads. With the FB stiffness form (Q_H 0.1) instead: ratio 0.9843,
+//!    and its sensitivity to the mesh (ratio to Hertz, measured before the time-step fix):
+//!      a0 1 h, growth 1.025, max 2 h, half-width 5 l ........ 0.979
+//!      a0 0.5 h, growth 1.08, max 2 h, half-width 4 l ....... 1.001 (free edge nearer)
+//!      a0 0.5 h, growth 1.08, max 2.5 h, half-width 4.5 l ... 0.985 (w0 = 0.01 h: 0.984)
+//!        same with Q_H 0.05 ................................. 1.019
+//!        same with growth 1.15 (aspect 10 from 4 m out) ..... 0.936 (outside 5 %: flat bricks
+//!                                                             over-stiffen the twist)
+//!        same with a0 0.25 h, growth 1.12 ................... 0.976
+//!        same with half-width 5.5 l ......................... 0.981
+//!      l = 10 h, a0 1 h, growth 1.022, max 2 h .............. 0.972
+//!      Viscous hourglass (base mesh) ........................ 1.24, still creeping (no static
+//!                                                             hourglass stiffness)
+//!    In-plane sizes above about 3 h (aspect 12 with h/4 layers) are unstable with the default
+//!    bulk viscosity (see stable_time_step_small_bodies.rs), hence the 2 h cap; 6 layers (h/6) with
+//!    in-plane sizes up to 2 h (aspect 12) blew up, presumably for the same reason.
+//!    The first few hundred steps (through-thickness settling, carried by the thickness mode at
+//!    omega dt = 1.7) show an energy error of about 4 % of a sub-joule total, enough to trip the
+//!    default 5 % watchdog: it is raised to 25 % here and the end balance asserted (< 1 %).
+//!
+//! 2. Floating block: a 2 m x 2 m x 1 m ice block (2 x 2 x 1 bricks, rho_i 910, seed 002 moduli)
+//!    released with its top 0.5 m under sea water (rho_w 1025) rises (surfaces at 1.75 s) and,
+//!    with face drag C_d = 1 and mass damping at the heave frequency sqrt(rho_w g/(rho_i h)),
+//!    settles by 8 s at the draught rho_i h/rho_w = 0.887805 m. Tolerance 1 % of h (the issue's);
+//!    the buoyancy of a level brick is exact, so round-off-level agreement is expected:
+//!    measured 3e-6 h. Default time-step scale and watchdog (both limitations found while
+//!    writing this test are fixed: the free-brick step modulus and the running energy scale);
+//!    the balance is also checked against the gravity work (2.9e-5 J against 2.2e4 J measured).
 
 use shipice::fe::element::{HourglassForm, KernelParams};
 use shipice::fe::material::Elastic;
@@ -109,8 +166,9 @@ fn plate_model(p: &Plate) -> Model {
 
 const RAMP: f64 = 1.0;
 
-/// Returns (centre deflection of the bottom node, its change over the last 0.5 s, steps).
-fn centre_deflection(p: &Plate, t_end: f64, threads: usize) -> (f64, f64, u64) {
+/// Returns (centre deflection of the bottom node, its change over the last 0.5 s, steps,
+/// energy error at the end).
+fn centre_deflection(p: &Plate, t_end: f64, threads: usize) -> (f64, f64, u64, f64) {
     let m = plate_model(p);
     let bottom = m.mesh.nodes_where(|q| q[0].abs() < 1e-9 && q[1].abs() < 1e-9 && (q[2] + RHO_I / RHO_W * H).abs() < 1e-9)[0] as usize;
     let mut sim = Simulation::new(m, threads).unwrap();
@@ -122,60 +180,114 @@ fn centre_deflection(p: &Plate, t_end: f64, threads: usize) -> (f64, f64, u64) {
     let w = |sim: &Simulation| -(sim.x[bottom][2] - sim.model.mesh.coords[bottom][2]);
     let mut w_before = f64::NAN;
     while sim.time < t_end {
-        if std::env::var("DBG").is_ok() && sim.steps % 5 == 0 {
-            let (n, vmax) = sim.v.iter().enumerate().map(|(i, v)| (i, v.iter().map(|a| a.abs()).fold(0.0, f64::max))).fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
-            println!("step {} t {:.4e} dt {:.3e} vmax {vmax:.3e} at node {n} {:?} err {:.3e} {:?}", sim.steps, sim.time, sim.dt, sim.x[n], sim.energy.error(), sim.energy);
-        }
         sim.step().unwrap();
         if w_before.is_nan() && sim.time >= t_end - 0.5 {
             w_before = w(&sim);
         }
     }
-    (w(&sim), w(&sim) - w_before, sim.steps)
+    (w(&sim), w(&sim) - w_before, sim.steps, sim.energy.error())
 }
 
+/// The plate of the test (see the header).
+const PLATE: Plate = Plate {
+    l_over_h: 8.0,
+    r_over_l: 5.0,
+    layers: 4,
+    a0_over_h: 0.5,
+    growth: 1.08,
+    a_max_over_h: 2.0,
+    hourglass: HourglassForm::Physical,
+    q_h: 0.1,
+    w0_over_h: 0.02,
+};
+const T_END: f64 = 3.5;
+
 #[test]
-#[ignore = "measurement sweep behind the header numbers; run with --ignored --nocapture"]
-fn sweep() {
-    let base = Plate {
-        l_over_h: 8.0,
-        r_over_l: 5.0,
-        layers: 4,
-        a0_over_h: 1.0,
-        growth: 1.0252,
-        a_max_over_h: 2.0,
-        hourglass: HourglassForm::Stiffness,
-        q_h: 0.1,
-        w0_over_h: 0.02,
+fn point_load_centre_deflection_matches_hertz() {
+    let p = PLATE;
+    let t0 = std::time::Instant::now();
+    let (w, dw, steps, err) = centre_deflection(&p, T_END, 2);
+    let n = stations(&p).len() - 1;
+    println!(
+        "Hertz: l = {:.3} m, D = {:.4e} N m, E = {:.4e} Pa, P = {:.4e} N; w = {w:.5e} m vs P/(8 sqrt(kD)) = {:.5e} m (ratio {:.4}); \
+         change over the last 0.5 s {dw:.1e}; energy error {err:.2e}; {} elements, {steps} steps, {:.1} s",
+        p.l(),
+        p.d(),
+        p.e(),
+        p.load(),
+        p.hertz(),
+        w / p.hertz(),
+        n * n * p.layers,
+        t0.elapsed().as_secs_f64()
+    );
+    assert!(dw.abs() < 2e-3 * w, "not relaxed: {dw}");
+    assert!(err < 0.01, "energy error {err}");
+    assert!((w / p.hertz() - 1.0).abs() < 0.05, "centre deflection {w} vs Hertz {}", p.hertz());
+}
+
+/// A 2 m x 2 m x 1 m ice block (2 x 2 x 1 bricks) released with its top 0.5 m under water.
+#[test]
+fn floating_block_rises_to_equilibrium_draught() {
+    let (rho_w, rho_i, h) = (1025.0, 910.0, 1.0);
+    let mesh = mesh::block([0.0, 0.0, -0.5 - h], [2.0, 2.0, h], [2, 2, 1]).unwrap();
+    let bottom = mesh.nodes_where(|q| (q[2] + 0.5 + h).abs() < 1e-9);
+    // Heave frequency of the floating block sqrt(rho_w g/(rho_i h)) = 3.32 rad/s; mass damping
+    // at that value (damping ratio 0.5) plus the face drag (C_d = 1).
+    let omega = (rho_w * GRAV / (rho_i * h)).sqrt();
+    let (k, g) = (5.26e9, 2.2e9);
+    let model = Model {
+        mesh,
+        material: MaterialModel::Elastic(Elastic { bulk: k, shear: g }),
+        density: rho_i,
+        kernel: KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
+        // The default scale: the element step accounts for the breathing mode of a brick whose
+        // nodes are all on the surface (stable_time_step_small_bodies.rs).
+        time_step_scale: 0.9,
+        gravity: [0.0, 0.0, -GRAV],
+        water: Some(Water { density: rho_w, level: 0.0, gravity: GRAV, drag_coefficient: 1.0 }),
+        velocity_bcs: vec![],
+        loads: vec![],
+        mass_damping: omega,
+        initial_velocity: [0.0; 3],
     };
-    let which = std::env::var("SWEEP").unwrap_or_default();
-    let variants: Vec<(&str, Plate)> = vec![
-        ("base", Plate { ..base }),
-        ("A", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 4.5, ..base }),
-        ("B", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.0, r_over_l: 4.0, ..base }),
-        ("C", Plate { a0_over_h: 0.5, growth: 1.15, a_max_over_h: 2.5, r_over_l: 4.5, ..base }),
-        ("D", Plate { a0_over_h: 0.25, growth: 1.12, a_max_over_h: 2.5, r_over_l: 4.5, ..base }),
-        ("E", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 5.5, ..base }),
-        ("F", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 4.5, w0_over_h: 0.01, ..base }),
-        ("H", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.0, r_over_l: 5.0, ..base }),
-        ("G", Plate { a0_over_h: 0.5, growth: 1.08, a_max_over_h: 2.5, r_over_l: 4.5, q_h: 0.05, ..base }),
-    ];
-    for (name, p) in variants {
-        if !which.is_empty() && !which.split(',').any(|w| w == name) {
-            continue;
+    let mut sim = Simulation::new(model, 1).unwrap();
+    // The default watchdog stays on: energy.error() is relative to the largest energy scale of
+    // the run, so it does not blow up as W_ext (drag and damping included) returns to zero.
+    let mass: f64 = sim.mass.iter().sum();
+    let z_centre = |sim: &Simulation| sim.x.iter().map(|p| p[2]).sum::<f64>() / sim.x.len() as f64;
+    let z0 = z_centre(&sim);
+    let mut worst_imbalance = 0.0f64;
+    let draught = |sim: &Simulation| -bottom.iter().map(|&n| sim.x[n as usize][2]).sum::<f64>() / bottom.len() as f64;
+    let mut surfaced_at = None;
+    let mut d_before = f64::NAN;
+    let t_end = 8.0;
+    while sim.time < t_end {
+        sim.step().unwrap();
+        let e = sim.energy;
+        worst_imbalance = worst_imbalance.max((e.kinetic + e.internal + e.hourglass - e.initial_kinetic - e.external_work).abs());
+        let top = sim.x.iter().map(|p| p[2]).fold(f64::NEG_INFINITY, f64::max);
+        if surfaced_at.is_none() && top > 0.0 {
+            surfaced_at = Some(sim.time);
         }
-        let st = stations(&p);
-        let n = st.len() - 1;
-        let t0 = std::time::Instant::now();
-        let t_end: f64 = std::env::var("TEND").ok().and_then(|s| s.parse().ok()).unwrap_or(3.5);
-        let (w, dw, steps) = centre_deflection(&p, t_end, 2);
-        println!(
-            "{name}: w = {w:.5e}, Hertz {:.5e}, ratio {:.4}, last-0.5s change {dw:.1e}, {steps} steps, {n} in-plane (last {:.2} h), {} elements, {:.1} s",
-            p.hertz(),
-            w / p.hertz(),
-            st[n] - st[n - 1],
-            n * n * p.layers,
-            t0.elapsed().as_secs_f64()
-        );
+        if d_before.is_nan() && sim.time >= t_end - 2.0 {
+            d_before = draught(&sim);
+        }
     }
+    let d = draught(&sim);
+    let ideal = rho_i * h / rho_w;
+    let gravity_work = mass * GRAV * (z_centre(&sim) - z0);
+    let vmax = sim.v.iter().map(|v| v.iter().map(|a| a.abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+    println!(
+        "block: surfaced at t = {:.3} s; draught {d:.6} m vs rho_i h/rho_w = {ideal:.6} m ({:+.2e} h); change over the last 2 s {:.1e} m; \
+         max |v| {vmax:.1e} m/s; energy error() {:.2e}, worst |imbalance| {worst_imbalance:.2e} J vs gravity work {gravity_work:.3e} J; steps {}",
+        surfaced_at.unwrap_or(f64::NAN),
+        (d - ideal) / h,
+        d - d_before,
+        sim.energy.error(),
+        sim.steps
+    );
+    assert!(surfaced_at.is_some(), "the block never reached the surface");
+    assert!((d - ideal).abs() < 0.01 * h, "draught {d} vs {ideal}");
+    assert!(vmax < 1e-3, "not at rest: {vmax}");
+    assert!(worst_imbalance < 1e-6 * gravity_work, "energy imbalance {worst_imbalance} J");
 }

@@ -24,11 +24,24 @@
 //!     in the first step with eps_p >= 0.35; eps_p there within 1 % of 0.35 (per-step increment
 //!     ~2e-4, 0.05 %; 1 % is the bound). The pressure stays 0 (isochoric) and
 //!     sigma_vm = sigma_y while plastic.
-//! (d) Elastic material, a general velocity gradient (stretch + shear + spin) for 0.05 s and its
-//!     reverse for 0.05 s, back to the start: kinetic + internal = initial kinetic + work of
-//!     the supports within 1 % at every step (sim.energy.error(); the bound; 1e-4-level
-//!     was measured, the residual being the trapezoid rules of the work and stress power) and
-//!     the nodes return to the start within 1e-12.
+//! (d) Elastic material, a general velocity gradient (stretch + shear + spin, up to 3 % strain)
+//!     for 0.05 s and its reverse for 0.05 s, back to the start: kinetic + internal = initial
+//!     kinetic + work of the supports. Asserted: sim.energy.error() < 1 % at every step while the
+//!     internal energy is at least 10 % of its peak, and |imbalance| < 1 % of the peak internal
+//!     energy at every step including the end (1 %: the bound; the residual is the
+//!     trapezoid rules of the support work and of the stress power). error() itself cannot be
+//!     held to 1 % to the end: it divides by the current energies, which return to ~0 (the
+//!     hypoelastic cycle leaves 465 J of 4.7 MJ), so it reads 0.5 at the end and the default
+//!     watchdog would stop the run at t = 0.098 s (switched off here; see the report).
+//!     Measured: error() <= 9.7e-4 over the asserted range, |imbalance| <= 477 J = 1.0e-4 of the
+//!     peak; nodes back at the start within 2e-15.
+//!
+//! Measured (a)-(c): (a) yield at volumetric strain 4.831e-4 (sigma_y/2G = 4.818e-4, one step
+//! of 3e-6 late), |sigma_vm/sigma_y - 1| <= 2.2e-16 over 6946 plastic steps, elastic part within
+//! 1.4e-6 of 2G eps, p = -K ln(V/V0) exactly, 106 MPa at 2 %; (b) failure at p = -4.0034 MPa
+//! (+0.085 % of PRF; -3.9987 MPa the step before); kept: reactions <= 3.6e-14 N in tension,
+//! 5.286 MPa = -K ln(V/V0) when squeezed to V/V0 = 0.999; (c) eroded at gamma = 0.6065 with
+//! eps_p = 0.350006 (+0.002 %), sigma_vm = sigma_y to 4.4e-16, |p| <= 1.4e-5 Pa.
 
 use shipice::fe::element::{HourglassForm, KernelParams};
 use shipice::fe::material::{von_mises, Elastic, ElasticPlasticFailure};

@@ -26,15 +26,20 @@
 //!   (exactly sigma_y (K + 4G/3)/(2G) for von Mises in uniaxial strain) runs at c ahead of the
 //!   plastic front, which runs at the bulk speed sqrt(K/rho) = 2404 m/s (perfect plasticity: the
 //!   deviator is frozen at -2/3 sigma_y in x, so the tangent modulus is K). Checked: precursor
-//!   amplitude (mean of the elements on the precursor shelf, each also within 3 %) within 3 %
-//!   (same ringing argument as above), precursor speed within 1 % of c (same as elastic), the
+//!   amplitude (mean of the elements on the precursor shelf, from 12 m ahead of cp t to 6 m
+//!   behind c t, clear of the dispersive spread of both fronts; each element also within 3 %)
+//!   within 3 % (same ringing argument as above), the shelf elastic (eps_p < 1 % of that behind
+//!   the plastic front: it sits at the yield point, the front's overshoot may touch it), precursor speed within 1 % of c (same as elastic), the
 //!   plastic front behind it. The plastic front speed is also checked against sqrt(K/rho) within
 //!   3 %, and the plateau behind it against sigma_HEL + rho sqrt(K/rho) (v0 - v_HEL) = 22.66 MPa
 //!   within 3 % (at 0.4 % strain the logarithmic pressure and the finite-strain terms are
 //!   below 0.5 %).
 //!
-//! Measured (release build, this implementation): elastic front speed 3000.8 m/s (+0.01 %),
-//! plateau -24.84 kPa ... see the report printed by each test with --nocapture.
+//! Measured (release build, 0.05 s for both): elastic front 3001.3 m/s (+0.02 %), plateau within
+//! 0.08 % of rho c v0 over the 20 elements checked, energy error 5.9e-4; plastic: precursor shelf
+//! mean 3.945 MPa (-0.07 % of the HEL; worst element 1.0 %), precursor speed 3002.6 m/s (+0.07 %),
+//! plastic front 2406.1 m/s (+0.08 % of sqrt(K/rho)), plateau behind it within 0.09 % of
+//! 22.66 MPa, eps_p on the shelf 1.2e-6 (against 2.4e-3 behind the plastic front).
 
 use shipice::fe::element::{HourglassForm, KernelParams};
 use shipice::fe::material::{Elastic, ElasticPlasticFailure};

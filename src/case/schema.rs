@@ -237,6 +237,8 @@ pub enum HourglassForm {
     Viscous,
     /// Flanagan-Belytschko stiffness form.
     Stiffness,
+    /// Physical stabilisation: exact bending stiffness of one brick (co-rotational).
+    Physical,
 }
 
 /// Bulk viscosity q = rho l (Q1^2 l trD^2 - Q2 c trD) for trD < 0, l = V^(1/3).

@@ -16,6 +16,11 @@ pub enum HourglassForm {
     /// Stiffness: Q += k_h dt q, k_h = 0.038 Q_H (K + 4G/3) V^(1/3) (OpenRadioss s_hg5.F,
     /// fe-algorithms.md section 2.2), rotated with the element spin.
     Stiffness,
+    /// Physical stabilisation (in the spirit of Belytschko & Bindeman 1993, LS-DYNA IHQ 6): each
+    /// hourglass mode carries the elastic energy of its own displacement field in the element's
+    /// co-rotational frame, without the parasitic shear of the bending modes, so one brick
+    /// bends with its exact stiffness (see `physical_stiffness`). `Q_H` is not used.
+    Physical,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -34,7 +39,8 @@ pub struct KernelParams {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ElementState {
     pub mp: MaterialPoint,
-    /// Stiffness-form hourglass resultants, one 3-vector per mode.
+    /// Stiffness form: hourglass resultants, one 3-vector per mode (global frame); physical
+    /// form: hourglass displacements per mode in the element's co-rotational frame.
     pub hourglass_force: [Vec3; 4],
     pub volume: f64,
     pub volume0: f64,
@@ -121,19 +127,26 @@ pub fn step<M: Material>(
     st.mp.deviator = s_old;
     let failed_now = mat.update(&mut st.mp, &de, vol / st.volume0);
 
-    // Bulk viscosity (compression only) and the element time step.
+    // Bulk viscosity (compression only) and the element time step, both with the
+    // characteristic length L_e = V / A_max, so that the damping the step allows for is the
+    // damping applied (a flat brick would otherwise be over-damped by V^(1/3) / L_e).
     let rho = st.mass * inv_v;
     let c = (mat.wave_modulus(&st.mp) / rho).sqrt();
     let tr_d = d[0] + d[1] + d[2];
-    let l_q = vol.cbrt();
+    let length = vol / hex8::max_face_area(x);
     let (q, q_speed) = if tr_d < 0.0 {
-        let q_speed = p.q_linear * c + p.q_quadratic * p.q_quadratic * l_q * (-tr_d);
-        (rho * l_q * q_speed * (-tr_d), q_speed)
+        let q_speed = p.q_linear * c + p.q_quadratic * p.q_quadratic * length * (-tr_d);
+        (rho * length * q_speed * (-tr_d), q_speed)
     } else {
         (0.0, 0.0)
     };
-    let length = vol / hex8::max_face_area(x);
-    let dt_element = length / (q_speed + (q_speed * q_speed + c * c).sqrt());
+    // The step uses the fastest mode of a free brick: the dilatational wave (K + 4G/3) in a
+    // mesh interior, but the breathing of a brick whose nodes are its own (3K: a brick at a
+    // free corner, a small broken piece) can be faster (3K > K + 4G/3 for nu > 1/5; for the
+    // seed 002 ice by 1.39x). LS-DYNA's L_e / c alone lets such bricks go unstable at 0.9.
+    let c_step = (mat.step_modulus(&st.mp) / rho).sqrt();
+    let dt_element = length / (q_speed + (q_speed * q_speed + c_step * c_step).sqrt());
+    let l_q = vol.cbrt();
 
     // Stress power: trapezoid over the step of the deviator and pressure, plus viscosity.
     let s = st.mp.deviator;
@@ -202,6 +215,9 @@ fn hourglass<M: Material>(
     st: &mut ElementState,
     force: &mut [Vec3; 8],
 ) {
+    if p.hourglass == HourglassForm::Physical {
+        return physical_hourglass(mat, x, v, grad, inv_v, dt, st, force);
+    }
     if p.hourglass_coefficient == 0.0 {
         return;
     }
@@ -209,14 +225,7 @@ fn hourglass<M: Material>(
     let stiffness = 0.038 * p.hourglass_coefficient * mat.wave_modulus(&st.mp) * l_q;
     let mut power = 0.0;
     for (mode, gam) in GAMMA.iter().enumerate() {
-        // gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V
-        let mut h = [0.0; 3];
-        for k in 0..8 {
-            for i in 0..3 {
-                h[i] += x[k][i] * gam[k];
-            }
-        }
-        let gamma: [f64; 8] = std::array::from_fn(|k| gam[k] - hex8::dot(h, grad[k]) * inv_v);
+        let gamma = fb_gamma(gam, x, grad, inv_v);
         let mut rate = [0.0; 3];
         for k in 0..8 {
             for i in 0..3 {
@@ -224,16 +233,131 @@ fn hourglass<M: Material>(
             }
         }
         let resultant = match p.hourglass {
-            HourglassForm::Viscous => rate.map(|r| viscous * r),
+            HourglassForm::Viscous | HourglassForm::Physical => rate.map(|r| viscous * r),
             HourglassForm::Stiffness => {
                 let q = &mut st.hourglass_force[mode];
-                // Rotate the stored resultant with the element (q += w x q), then increment.
+                // Rotate the stored resultant with the element (q += w x q), then increment;
+                // the work over the step uses the mean of the old and new resultants.
                 let wq = hex8::cross(spin, *q);
-                *q = [0, 1, 2].map(|i| q[i] + wq[i] + stiffness * dt * rate[i]);
+                let old = [0, 1, 2].map(|i| q[i] + wq[i]);
+                *q = [0, 1, 2].map(|i| old[i] + stiffness * dt * rate[i]);
+                power += hex8::dot([0, 1, 2].map(|i| 0.5 * (old[i] - q[i])), rate);
                 *q
             }
         };
         power += hex8::dot(resultant, rate);
+        for k in 0..8 {
+            for i in 0..3 {
+                force[k][i] -= resultant[i] * gamma[k];
+            }
+        }
+    }
+    st.hourglass_energy += power * dt;
+}
+
+/// Flanagan-Belytschko vectors gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V of one mode.
+#[inline(always)]
+fn fb_gamma(gam: &[f64; 8], x: &[Vec3; 8], grad: &[Vec3; 8], inv_v: f64) -> [f64; 8] {
+    let mut h = [0.0; 3];
+    for k in 0..8 {
+        for i in 0..3 {
+            h[i] += x[k][i] * gam[k];
+        }
+    }
+    std::array::from_fn(|k| gam[k] - hex8::dot(h, grad[k]) * inv_v)
+}
+
+/// Natural coordinates of the 8 nodes (xi, eta, zeta).
+const NATURAL: [[f64; 8]; 3] = [
+    [-1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, -1.0],
+    [-1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0],
+    [-1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 1.0],
+];
+
+/// Stiffness k_(alpha, i) of hourglass mode alpha for the displacement along local axis i
+/// (element edge lengths a along the natural directions). With Q = sum_k u_k gamma_k = 8 delta for
+/// u_i = delta * Gamma_alpha, the strain energy (1/2) k Q^2 is that of the mode's physical strain
+/// only; the parasitic shear a trilinear brick adds is left out (assumed strain, as in
+/// Belytschko & Bindeman 1993):
+/// - mode xi_j xi_k on u_j (bending, eps_jj = 2 delta xi_k / a_j): k = E' V / (48 a_j^2),
+///   E' = E / (1 - nu^2) (plate bending); the shear gamma_jk is parasitic;
+/// - mode xi_j xi_k on the third axis u_m (twist): of the shears gamma_mj and gamma_mk only the
+///   one across the longer edge is kept, k = G V / (48 max(a_j, a_k)^2): in a twisted plate the
+///   transverse shear across the thin direction cancels against the w field;
+/// - mode xi eta zeta on u_i: k = E' V / (144 a_i^2), its shears left out.
+fn physical_stiffness(e_plate: f64, g: f64, vol: f64, a: [f64; 3]) -> [[f64; 3]; 4] {
+    let inv2 = a.map(|l| 1.0 / (l * l));
+    let pairs = [(1, 2), (0, 2), (0, 1)];
+    let mut k = [[0.0; 3]; 4];
+    for (mode, &(j, l)) in pairs.iter().enumerate() {
+        for i in 0..3 {
+            k[mode][i] = if i == j || i == l {
+                e_plate * vol * inv2[i] / 48.0
+            } else {
+                g * vol * inv2[j].min(inv2[l]) / 48.0
+            };
+        }
+    }
+    for i in 0..3 {
+        k[3][i] = e_plate * vol * inv2[i] / 144.0;
+    }
+    k
+}
+
+/// Physical hourglass stabilisation: local hourglass displacements, stored in the element's
+/// co-rotational frame (orthonormalised centre Jacobian), times `physical_stiffness`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn physical_hourglass<M: Material>(
+    mat: &M,
+    x: &[Vec3; 8],
+    v: &[Vec3; 8],
+    grad: &[Vec3; 8],
+    inv_v: f64,
+    dt: f64,
+    st: &mut ElementState,
+    force: &mut [Vec3; 8],
+) {
+    if st.mp.failed {
+        return;
+    }
+    // Centre Jacobian columns dx/dxi_m = (1/8) sum_k xi_mk x_k; edge lengths a_m = 2 |dx/dxi_m|.
+    let jac: [Vec3; 3] = std::array::from_fn(|m| {
+        let mut c = [0.0; 3];
+        for k in 0..8 {
+            for i in 0..3 {
+                c[i] += 0.125 * NATURAL[m][k] * x[k][i];
+            }
+        }
+        c
+    });
+    let a = jac.map(|c| 2.0 * hex8::dot(c, c).sqrt());
+    let e1 = jac[0].map(|c| c / (0.5 * a[0]));
+    let t = hex8::sub(jac[1], e1.map(|c| c * hex8::dot(jac[1], e1)));
+    let tn = hex8::dot(t, t).sqrt();
+    let e2 = t.map(|c| c / tn);
+    let e3 = hex8::cross(e1, e2);
+    let frame = [e1, e2, e3];
+    let (kb, g) = (mat.bulk_modulus(), mat.shear_modulus());
+    let e = 9.0 * kb * g / (3.0 * kb + g);
+    let nu = (3.0 * kb - 2.0 * g) / (6.0 * kb + 2.0 * g);
+    let stiffness = physical_stiffness(e / (1.0 - nu * nu), g, 1.0 / inv_v, a);
+    let mut power = 0.0;
+    for (mode, gam) in GAMMA.iter().enumerate() {
+        let gamma = fb_gamma(gam, x, grad, inv_v);
+        let mut rate = [0.0; 3];
+        for k in 0..8 {
+            for i in 0..3 {
+                rate[i] += v[k][i] * gamma[k];
+            }
+        }
+        let local_rate = frame.map(|e| hex8::dot(e, rate));
+        let q = &mut st.hourglass_force[mode];
+        let old = *q;
+        *q = [0, 1, 2].map(|i| old[i] + dt * local_rate[i]);
+        let local_force = [0, 1, 2].map(|i| stiffness[mode][i] * q[i]);
+        power += (0..3).map(|i| stiffness[mode][i] * 0.5 * (old[i] + q[i]) * local_rate[i]).sum::<f64>();
+        let resultant = [0, 1, 2].map(|i| (0..3).map(|m| frame[m][i] * local_force[m]).sum::<f64>());
         for k in 0..8 {
             for i in 0..3 {
                 force[k][i] -= resultant[i] * gamma[k];

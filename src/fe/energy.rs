@@ -14,17 +14,27 @@ pub struct Energies {
     pub contact: f64,
     pub external_work: f64,
     pub initial_kinetic: f64,
+    /// Running maximum of max(|W_ext|, E, E_kin(0)) over the run: the energy scale of the
+    /// error, so that it does not blow up when the work cancels (damping, a load cycle).
+    pub scale: f64,
 }
 
 impl Energies {
-    /// Relative energy error |E - E0 - W_ext| / max(|W_ext|, E), 0 while nothing has happened.
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.internal + self.hourglass + self.eroded + self.contact
+    }
+
+    /// Folds the current energies into the running scale (called once per step).
+    pub fn update_scale(&mut self) {
+        self.scale = self.scale.max(self.external_work.abs()).max(self.total()).max(self.initial_kinetic);
+    }
+
+    /// Relative energy error |E - E_kin(0) - W_ext| / scale, 0 while nothing has happened.
     pub fn error(&self) -> f64 {
-        let total = self.kinetic + self.internal + self.hourglass + self.eroded + self.contact;
-        let scale = self.external_work.abs().max(total).max(self.initial_kinetic);
-        if scale <= 0.0 {
+        if self.scale <= 0.0 {
             0.0
         } else {
-            (total - self.initial_kinetic - self.external_work).abs() / scale
+            (self.total() - self.initial_kinetic - self.external_work).abs() / self.scale
         }
     }
 }

@@ -36,6 +36,11 @@ pub trait Material: Sync + Send {
             self.bulk_modulus() + 4.0 / 3.0 * self.shear_modulus()
         }
     }
+    /// Modulus of the fastest mode of a free brick with lumped mass: max(K + 4G/3, 3K), the
+    /// uniaxial mode (2 c / L) or the breathing mode (omega^2 = 12 K / (rho L^2)).
+    fn step_modulus(&self, mp: &MaterialPoint) -> f64 {
+        self.wave_modulus(mp).max(3.0 * self.bulk_modulus())
+    }
 }
 
 #[inline(always)]

@@ -200,30 +200,77 @@ pub fn block(origin: [f64; 3], size: [f64; 3], n: [usize; 3]) -> Result<Mesh, Me
     Ok(Mesh { coords, hexes, ..Default::default() })
 }
 
-/// Ice cone of base radius `radius` and height `height` standing on z = 0 with its axis on
-/// z, meshed with cubes of edge `h` (a voxel mesh: the bricks of the regular grid whose centre
-/// lies inside the cone). Uniform elements keep the time step at h/c everywhere; the surface is
-/// stair-stepped at the element scale, and the cross-section at depth d below the tip is pi d^2
-/// to within that scale. The base nodes are in the node set `base`.
-pub fn voxel_cone(radius: f64, height: f64, h: f64) -> Result<Mesh, MeshError> {
+/// Orientation of the cubes of a voxel cone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum VoxelGrid {
+    /// Cube faces normal to x, y, z: the cone surface is a stair of flat terraces.
+    AxisAligned,
+    /// The cube diagonal [1, 1, 1] along the cone axis: a plate normal to the axis meets the
+    /// ice at cube corners and crushes it progressively instead of a terrace at a time.
+    DiagonalUp,
+}
+
+/// Ice cone of base radius `radius` and height `height` on z = 0 with its axis on z, meshed
+/// with cubes of edge `h`: the bricks of a regular grid whose centre lies inside the cone
+/// (a voxel mesh). Uniform elements keep the time step at h/c everywhere; the surface is
+/// stepped at the element scale, and the cross-section at depth d below the tip is pi d^2 to
+/// within that scale. Nodes within `h` of the lowest node form the node set `base`.
+pub fn voxel_cone(radius: f64, height: f64, h: f64, grid: VoxelGrid) -> Result<Mesh, MeshError> {
     if !(radius > 0.0 && height > 0.0 && h > 0.0 && h < radius.min(height)) {
         return Err(MeshError(format!("cone mesh needs 0 < h < min(radius, height); got r {radius}, height {height}, h {h}")));
     }
-    let n_r = (radius / h).ceil() as usize;
-    let n_z = (height / h).round() as usize;
-    let n = 2 * n_r;
-    let grid = block([-(n_r as f64) * h, -(n_r as f64) * h, 0.0], [n as f64 * h, n as f64 * h, n_z as f64 * h], [n, n, n_z])?;
-    let inside = |c: [f64; 3]| (c[0] * c[0] + c[1] * c[1]).sqrt() <= radius * (1.0 - c[2] / height);
-    let keep: Vec<usize> = (0..grid.n_elements())
+    let rotation = match grid {
+        VoxelGrid::AxisAligned => [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        VoxelGrid::DiagonalUp => diagonal_to_z(),
+    };
+    // A grid-frame cube around the cone's bounding sphere, centred at mid-height.
+    let half = (radius * radius + 0.25 * height * height).sqrt();
+    let n = (2.0 * half / h).ceil() as usize;
+    let side = n as f64 * h;
+    // Axis-aligned: the lowest grid plane is the base z = 0; rotated: centred at mid-height.
+    let centre = match grid {
+        VoxelGrid::AxisAligned => [0.0, 0.0, 0.5 * side],
+        VoxelGrid::DiagonalUp => [0.0, 0.0, 0.5 * height],
+    };
+    let mut grid_mesh = block([-0.5 * side; 3], [side; 3], [n; 3])?;
+    for p in grid_mesh.coords.iter_mut() {
+        let r = rotation.map(|row| row[0] * p[0] + row[1] * p[1] + row[2] * p[2]);
+        *p = [r[0] + centre[0], r[1] + centre[1], r[2] + centre[2]];
+    }
+    let inside = |c: [f64; 3]| c[2] >= 0.0 && (c[0] * c[0] + c[1] * c[1]).sqrt() <= radius * (1.0 - c[2] / height);
+    let keep: Vec<usize> = (0..grid_mesh.n_elements())
         .filter(|&e| {
-            let x = grid.element_coords(e);
+            let x = grid_mesh.element_coords(e);
             inside([0, 1, 2].map(|d| 0.125 * x.iter().map(|p| p[d]).sum::<f64>()))
         })
         .collect();
-    // Renumber the used nodes in grid order.
-    let mut new_id = vec![u32::MAX; grid.n_nodes()];
-    for &e in &keep {
-        for &n in &grid.hexes[e] {
+    let mut mesh = compact(&grid_mesh, &keep);
+    let z_min = mesh.coords.iter().map(|p| p[2]).fold(f64::INFINITY, f64::min);
+    let base = mesh.nodes_where(|p| p[2] <= z_min + h * (1.0 + 1e-9));
+    mesh.node_sets.insert("base".into(), base);
+    Ok(mesh)
+}
+
+/// Rotation that carries the unit diagonal (1, 1, 1)/sqrt(3) onto the z axis (Rodrigues).
+fn diagonal_to_z() -> [[f64; 3]; 3] {
+    let s3 = 3f64.sqrt();
+    // axis k = a x z / |a x z| = (1, -1, 0)/sqrt(2), cos = 1/sqrt(3), sin = sqrt(2/3)
+    let k = [1.0 / 2f64.sqrt(), -1.0 / 2f64.sqrt(), 0.0];
+    let (c, s) = (1.0 / s3, (2.0f64 / 3.0).sqrt());
+    let kx = [[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]];
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let kk: f64 = (0..3).map(|m| kx[i][m] * kx[m][j]).sum();
+            (if i == j { 1.0 } else { 0.0 }) + s * kx[i][j] + (1.0 - c) * kk
+        })
+    })
+}
+
+/// The sub-mesh of the listed elements with its used nodes renumbered in order.
+fn compact(mesh: &Mesh, keep: &[usize]) -> Mesh {
+    let mut new_id = vec![u32::MAX; mesh.n_nodes()];
+    for &e in keep {
+        for &n in &mesh.hexes[e] {
             new_id[n as usize] = 0;
         }
     }
@@ -231,14 +278,11 @@ pub fn voxel_cone(radius: f64, height: f64, h: f64) -> Result<Mesh, MeshError> {
     for (old, id) in new_id.iter_mut().enumerate() {
         if *id == 0 {
             *id = coords.len() as u32;
-            coords.push(grid.coords[old]);
+            coords.push(mesh.coords[old]);
         }
     }
-    let hexes = keep.iter().map(|&e| grid.hexes[e].map(|n| new_id[n as usize])).collect();
-    let mut mesh = Mesh { coords, hexes, ..Default::default() };
-    let base = mesh.nodes_where(|p| p[2].abs() < 1e-9 * h);
-    mesh.node_sets.insert("base".into(), base);
-    Ok(mesh)
+    let hexes = keep.iter().map(|&e| mesh.hexes[e].map(|n| new_id[n as usize])).collect();
+    Mesh { coords, hexes, ..Default::default() }
 }
 
 #[cfg(test)]
@@ -261,12 +305,17 @@ mod tests {
     /// The voxel cone's volume approaches pi r^2 H / 3 as h -> 0 (within 5 % at r/h = 20).
     #[test]
     fn voxel_cone_volume() {
-        let m = voxel_cone(1.0, 1.0, 0.05).unwrap();
-        let v = m.n_elements() as f64 * 0.05f64.powi(3);
-        let exact = std::f64::consts::PI / 3.0;
-        assert!((v - exact).abs() < 0.05 * exact, "{v} vs {exact}");
-        m.check().unwrap();
-        assert!(!m.node_sets["base"].is_empty());
+        for grid in [VoxelGrid::AxisAligned, VoxelGrid::DiagonalUp] {
+            let m = voxel_cone(1.0, 1.0, 0.05, grid).unwrap();
+            let v = m.n_elements() as f64 * 0.05f64.powi(3);
+            let exact = std::f64::consts::PI / 3.0;
+            assert!((v - exact).abs() < 0.05 * exact, "{grid:?}: {v} vs {exact}");
+            m.check().unwrap();
+            assert!(!m.node_sets["base"].is_empty());
+        }
+        let r = diagonal_to_z();
+        let z = r.map(|row| row.iter().sum::<f64>() / 3f64.sqrt());
+        assert!(z[0].abs() < 1e-15 && z[1].abs() < 1e-15 && (z[2] - 1.0).abs() < 1e-15);
     }
 
     #[test]

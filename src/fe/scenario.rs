@@ -8,7 +8,7 @@
 //! `block`: the same ice body without water, its bottom fixed and its whole top pressed down at
 //! `push_speed` (uniaxial compression between rigid platens: yield, crushing and erosion).
 //! `cone`: the cone-indentation check of seed 002 section 2: an ice cone (`fe.cone`, voxel
-//! mesh of `fe.element_size` cubes, base nodes fixed) crushed by a rigid square plate that
+//! mesh of `fe.element_size` cubes with their diagonal on the cone axis, base nodes fixed) crushed by a rigid square plate that
 //! starts `gap` above the tip and moves down the axis at `speed`, with eroding penalty contact
 //! (`fe.contact`). No water.
 
@@ -16,7 +16,7 @@ use crate::case::{Case, Erosion, HourglassForm as CaseHourglass, MaterialModel a
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure};
-use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError};
+use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError, VoxelGrid};
 use crate::fe::rigid::RigidBody;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
 use crate::fe::water::Water;
@@ -45,6 +45,7 @@ pub fn kernel(case: &Case) -> KernelParams {
         hourglass: match fe.hourglass.form {
             CaseHourglass::Viscous => HourglassForm::Viscous,
             CaseHourglass::Stiffness => HourglassForm::Stiffness,
+            CaseHourglass::Physical => HourglassForm::Physical,
         },
         hourglass_coefficient: fe.hourglass.coefficient,
         q_quadratic: fe.bulk_viscosity.quadratic,
@@ -87,7 +88,7 @@ pub fn contact(case: &Case, search_depth: f64) -> RigidContact {
 
 fn cone(case: &Case) -> Result<Setup, MeshError> {
     let (cone, h) = (&case.fe.cone, case.fe.element_size);
-    let mesh = voxel_cone(cone.radius, cone.height, h)?;
+    let mesh = voxel_cone(cone.radius, cone.height, h, VoxelGrid::DiagonalUp)?;
     let tip = mesh.coords.iter().map(|p| p[2]).fold(f64::NEG_INFINITY, f64::max);
     let base = mesh.node_sets.get("base").cloned().unwrap_or_default();
     let mut model = ice_model(case, mesh);

@@ -227,6 +227,7 @@ impl Simulation {
         sim.dt_initial = sim.dt;
         sim.energy.kinetic = sim.kinetic_energy();
         sim.energy.initial_kinetic = sim.energy.kinetic;
+        sim.energy.update_scale();
         Ok(sim)
     }
 
@@ -312,6 +313,7 @@ impl Simulation {
         self.energy.kinetic = partial.iter().map(|p| p.2).sum();
         self.steps += 1;
         self.update_element_energies();
+        self.energy.update_scale();
         self.dt = self.model.time_step_scale * dt_min;
         self.check()?;
         Ok(())

@@ -1,0 +1,113 @@
+//! Stability of the explicit step for bodies whose nodes are all on the free surface (a single
+//! brick, a 2 x 2 x 1 floe, a column one brick across): found while writing
+//! hertz_floating_plate.rs, where a 2 x 2 x 1 ice block blew up within 60 steps.
+//!
+//! Reference (derived): for one free cube of side L with lumped mass rho L^3/8 per node, the
+//! uniform-strain modes u_k = eps . x_k have omega^2 = 4 (eps:D:eps)/(rho L^2 |eps|^2), largest for
+//! the dilatation: omega_max = 2 sqrt(3K/rho)/L. The solver's element step L_e/c with
+//! c^2 = (K + 4G/3)/rho assumes omega_max = 2c/L, which holds for interior nodes (the lambda
+//! cross terms cancel between the elements around a node) but not at free corners, edges and
+//! faces. Central differences need omega dt <= 2, so the largest stable time_step_scale is
+//! sqrt((K + 4G/3)/(3K)) = 0.720 for the seed 002 ice (nu = 0.3165; any nu > 0.1 is affected).
+//! Measured: a free cube is stable at 0.70 and inverts within 40 steps at 0.75; the 2 x 2 x 1
+//! block, a 1 x 1 x 10 column and a 10 x 1 x 1 bar invert within 30-50 steps at 0.9; a
+//! 6 x 6 x 1 sheet within 450 steps; 10 x 10 x 2 and 6 x 6 x 6 blocks ran 5000 steps without
+//! growth.
+//!
+//! Second case, flat bricks (in-plane size s >> thickness t): the bulk viscosity uses
+//! l = V^(1/3) (element.rs), so its linear term damps the thickness mode with ratio
+//! zeta = Q2 l/t, while the element step L_e/(Q + sqrt(Q^2 + c^2)) takes Q = Q2 c as if l = L_e = t.
+//! Central differences with a damper acting on v(n+1/2) need omega dt <= 2 (sqrt(1 + zeta^2) - zeta).
+//! For 4.8 x 4.8 x 0.25 m bricks (aspect 19; l = 1.79 m, zeta = 0.43) the limit is
+//! 0.66 t/c against the 0.85 t/c taken: measured, a 3 x 3 x 4 sheet of them blows up within 100
+//! steps with the default Q2 = 0.06 and runs 3000 steps with Q2 = 0 (with Q2 = 0.06, sheets of
+//! aspect 12 and below ran 3000 steps).
+//!
+//! Both are fixed in element.rs (step modulus max(3K, K + 4G/3); bulk viscosity with l = L_e);
+//! the header's measurements describe the code before the fix.
+//!
+//! The check: a small corner load on a free body, 2000 steps, no error and the largest
+//! nodal speed below 1 m/s (the load alone gives at most 3e-3 m/s; an instability grows by
+//! ~1.9x per step and reaches that bound within a few dozen steps).
+
+use shipice::fe::element::{HourglassForm, KernelParams};
+use shipice::fe::material::Elastic;
+use shipice::fe::mesh;
+use shipice::fe::model::{MaterialModel, Model, NodalLoad};
+use shipice::fe::solver::Simulation;
+
+const K: f64 = 5.26e9;
+const G: f64 = 2.2e9;
+
+fn max_speed_after(n: [usize; 3], time_step_scale: f64, steps: usize) -> Result<f64, String> {
+    max_speed_after_sized([1.0; 3], n, time_step_scale, 0.06, steps)
+}
+
+/// As above with bricks of `size` and the linear bulk-viscosity coefficient `q_linear`.
+fn max_speed_after_sized(size: [f64; 3], n: [usize; 3], time_step_scale: f64, q_linear: f64, steps: usize) -> Result<f64, String> {
+    let mesh = mesh::block([0.0; 3], std::array::from_fn(|d| size[d] * n[d] as f64), n).unwrap();
+    let model = Model {
+        mesh,
+        material: MaterialModel::Elastic(Elastic { bulk: K, shear: G }),
+        density: 910.0,
+        kernel: KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear, erode_failed: true },
+        time_step_scale,
+        gravity: [0.0; 3],
+        water: None,
+        velocity_bcs: vec![],
+        loads: vec![NodalLoad { name: "kick".into(), nodes: vec![0], force_per_node: [1.0, 2.0, 3.0], ramp_time: 0.0 }],
+        mass_damping: 0.0,
+        initial_velocity: [0.0; 3],
+    };
+    let mut sim = Simulation::new(model, 1).map_err(|e| e.to_string())?;
+    // Not under test here; with the stiffness hourglass form the recorded hourglass energy is
+    // off by up to 7 % in the first 100 steps of this kick (see the report).
+    sim.watchdog.max_energy_error = f64::INFINITY;
+    for _ in 0..steps {
+        sim.step().map_err(|e| format!("step {}: {e}", sim.steps))?;
+    }
+    Ok(sim.v.iter().flatten().map(|a| a.abs()).fold(0.0, f64::max))
+}
+
+/// Below the derived bound the free bodies are stable: the diagnosis above.
+#[test]
+fn free_bodies_are_stable_below_the_dilatational_bound() {
+    let scale = 0.9 * ((K + 4.0 * G / 3.0) / (3.0 * K)).sqrt();
+    for n in [[1, 1, 1], [2, 2, 1], [1, 1, 10]] {
+        let v = max_speed_after(n, scale, 2000);
+        println!("{n:?} at time_step_scale {scale:.3}: {v:?}");
+        assert!(matches!(v, Ok(s) if s < 1.0), "{n:?}: {v:?}");
+    }
+}
+
+/// The solver's default scale must be stable for any mesh: the element step uses the
+/// free-brick modulus max(3K, K + 4G/3) (element.rs, material.rs `step_modulus`).
+#[test]
+fn free_bodies_are_stable_at_the_default_time_step_scale() {
+    let mut unstable = vec![];
+    for n in [[1, 1, 1], [2, 2, 1], [1, 1, 10], [10, 1, 1]] {
+        let v = max_speed_after(n, 0.9, 2000);
+        println!("{n:?} at time_step_scale 0.9: {v:?}");
+        if !matches!(v, Ok(s) if s < 1.0) {
+            unstable.push(format!("{n:?}: {v:?}"));
+        }
+    }
+    assert!(unstable.is_empty(), "unstable: {unstable:#?}");
+}
+
+/// Flat bricks with the bulk viscosity off are stable at the default scale: the diagnosis.
+#[test]
+fn flat_bricks_are_stable_without_linear_bulk_viscosity() {
+    let v = max_speed_after_sized([4.8, 4.8, 0.25], [3, 3, 4], 0.9, 0.0, 3000);
+    println!("4.8 x 4.8 x 0.25 bricks, Q2 = 0: {v:?}");
+    assert!(matches!(v, Ok(s) if s < 1.0), "{v:?}");
+}
+
+/// The bulk viscosity uses the time step's own length l = L_e (element.rs), so flat bricks
+/// are stable with the default Q2.
+#[test]
+fn flat_bricks_are_stable_with_default_bulk_viscosity() {
+    let v = max_speed_after_sized([4.8, 4.8, 0.25], [3, 3, 4], 0.9, 0.06, 3000);
+    println!("4.8 x 4.8 x 0.25 bricks, Q2 = 0.06: {v:?}");
+    assert!(matches!(v, Ok(s) if s < 1.0), "{v:?}");
+}
