@@ -136,6 +136,13 @@ fn summary(
         "dt_final_s": sim.dt,
         "element_cycles_per_s": sim.steps as f64 * sim.elements.len() as f64 / wall.max(1e-9),
         "frames": rec.n_frames(),
+        "time_share": {
+            "steps_s": sim.timing.steps_s,
+            "elements": sim.timing.elements_s / sim.timing.steps_s.max(1e-12),
+            "contact": sim.timing.contact_s / sim.timing.steps_s.max(1e-12),
+            "nodes_and_rest": 1.0 - (sim.timing.elements_s + sim.timing.contact_s) / sim.timing.steps_s.max(1e-12),
+            "output_and_setup_s": wall - sim.timing.steps_s,
+        },
         "energy": {
             "kinetic_J": e.kinetic,
             "internal_J": e.internal,

@@ -7,6 +7,8 @@
 //! Results are bit-identical for any thread count: every element writes its own force
 //! buffer, nodes sum their elements in element order, and reductions are min/ordered.
 
+use std::time::Instant;
+
 use rayon::prelude::*;
 
 use crate::fe::contact::{self, ContactInput, RigidContact};
@@ -54,6 +56,14 @@ impl std::fmt::Display for SolverError {
 }
 impl std::error::Error for SolverError {}
 
+/// Where the step time goes (wall seconds, accumulated).
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct Timing {
+    pub steps_s: f64,
+    pub elements_s: f64,
+    pub contact_s: f64,
+}
+
 /// Limits of the numerical watchdog.
 #[derive(Debug, Clone, Copy)]
 pub struct Watchdog {
@@ -86,6 +96,8 @@ pub struct Simulation {
     pub reactions: Vec<Vec3>,
     /// Elements deleted so far.
     pub eroded_count: usize,
+    /// Wall time spent in the element pass, the contact pass and the whole steps, s.
+    pub timing: Timing,
     /// Rigid bodies and the ice's contact interfaces with them (`add_rigid_body`).
     pub rigid_bodies: Vec<RigidBody>,
     pub contacts: Vec<RigidContact>,
@@ -186,6 +198,7 @@ impl Simulation {
             watchdog: Watchdog::default(),
             reactions: vec![[0.0; 3]; model.velocity_bcs.len()],
             eroded_count: 0,
+            timing: Timing::default(),
             rigid_bodies: Vec::new(),
             contacts: Vec::new(),
             contact_area: Vec::new(),
@@ -243,6 +256,13 @@ impl Simulation {
 
     /// One explicit step of size `self.dt`.
     pub fn step(&mut self) -> Result<(), SolverError> {
+        let started = Instant::now();
+        let result = self.advance();
+        self.timing.steps_s += started.elapsed().as_secs_f64();
+        result
+    }
+
+    fn advance(&mut self) -> Result<(), SolverError> {
         let dt = self.dt;
         let t_half = self.time + 0.5 * dt;
         let t_new = self.time + dt;
@@ -322,7 +342,9 @@ impl Simulation {
     /// Element forces, external forces (support reactions included, in `f_ext`) and
     /// accelerations at the current x and half-step v. Returns min dt_e.
     fn forces(&mut self, dt: f64) -> Result<f64, SolverError> {
+        let started = Instant::now();
         let (dt_min, inverted, failed) = self.element_pass(dt);
+        self.timing.elements_s += started.elapsed().as_secs_f64();
         if let Some((element, volume)) = inverted {
             let time = self.time + dt;
             if volume.is_nan() {
@@ -366,7 +388,9 @@ impl Simulation {
                 water.add_face_drag(face, &self.x, &self.v, &mut self.f_ext);
             }
         }
+        let started = Instant::now();
         self.contact_forces(dt);
+        self.timing.contact_s += started.elapsed().as_secs_f64();
         // Accelerations; on prescribed components the support supplies the reaction, which
         // counts as an external force.
         let (bcs, prescribed, alpha) = (&self.model.velocity_bcs, &self.prescribed, self.model.mass_damping);
