@@ -44,27 +44,18 @@ pub fn block_model(elements: usize) -> Result<Model, MeshError> {
     let top = mesh.nodes_where(|p| p[2] > side - 1e-9);
     mesh.node_sets.insert("bottom".into(), bottom.clone());
     mesh.node_sets.insert("top".into(), top.clone());
+    let kernel = KernelParams {
+        hourglass: HourglassForm::Viscous,
+        hourglass_coefficient: 0.1,
+        q_quadratic: 1.5,
+        q_linear: 0.06,
+        erode_failed: true,
+    };
+    let top_bc = VelocityBc { name: "top".into(), nodes: top, components: [false, false, true], velocity: [0.0, 0.0, -10.0], ramp_time: 0.0 };
     Ok(Model {
-        mesh,
-        material: MaterialModel::ElasticPlasticFailure(seed002_ice()),
-        density: 910.0,
-        kernel: KernelParams {
-            hourglass: HourglassForm::Viscous,
-            hourglass_coefficient: 0.1,
-            q_quadratic: 1.5,
-            q_linear: 0.06,
-            erode_failed: true,
-        },
-        time_step_scale: 0.9,
         gravity: [0.0, 0.0, -9.81],
-        water: None,
-        velocity_bcs: vec![
-            VelocityBc::fixed("bottom", bottom),
-            VelocityBc { name: "top".into(), nodes: top, components: [false, false, true], velocity: [0.0, 0.0, -10.0], ramp_time: 0.0 },
-        ],
-        loads: vec![],
-        mass_damping: 0.0,
-        initial_velocity: [0.0; 3],
+        velocity_bcs: vec![VelocityBc::fixed("bottom", bottom), top_bc],
+        ..Model::new(mesh, MaterialModel::ElasticPlasticFailure(seed002_ice()), 910.0, kernel)
     })
 }
 

@@ -225,13 +225,7 @@ fn hourglass<M: Material>(
     let stiffness = 0.038 * p.hourglass_coefficient * mat.wave_modulus(&st.mp) * l_q;
     let mut power = 0.0;
     for (mode, gam) in GAMMA.iter().enumerate() {
-        let gamma = fb_gamma(gam, x, grad, inv_v);
-        let mut rate = [0.0; 3];
-        for k in 0..8 {
-            for i in 0..3 {
-                rate[i] += v[k][i] * gamma[k];
-            }
-        }
+        let (gamma, rate) = mode_rate(gam, x, v, grad, inv_v);
         let resultant = match p.hourglass {
             HourglassForm::Viscous | HourglassForm::Physical => rate.map(|r| viscous * r),
             HourglassForm::Stiffness => {
@@ -255,16 +249,24 @@ fn hourglass<M: Material>(
     st.hourglass_energy += power * dt;
 }
 
-/// Flanagan-Belytschko vectors gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V of one mode.
+/// Flanagan-Belytschko vectors gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V of one mode
+/// and the mode's hourglass rate q = sum_k v_k gamma_k.
 #[inline(always)]
-fn fb_gamma(gam: &[f64; 8], x: &[Vec3; 8], grad: &[Vec3; 8], inv_v: f64) -> [f64; 8] {
+fn mode_rate(gam: &[f64; 8], x: &[Vec3; 8], v: &[Vec3; 8], grad: &[Vec3; 8], inv_v: f64) -> ([f64; 8], Vec3) {
     let mut h = [0.0; 3];
     for k in 0..8 {
         for i in 0..3 {
             h[i] += x[k][i] * gam[k];
         }
     }
-    std::array::from_fn(|k| gam[k] - hex8::dot(h, grad[k]) * inv_v)
+    let gamma: [f64; 8] = std::array::from_fn(|k| gam[k] - hex8::dot(h, grad[k]) * inv_v);
+    let mut rate = [0.0; 3];
+    for k in 0..8 {
+        for i in 0..3 {
+            rate[i] += v[k][i] * gamma[k];
+        }
+    }
+    (gamma, rate)
 }
 
 /// Natural coordinates of the 8 nodes (xi, eta, zeta).
@@ -344,13 +346,7 @@ fn physical_hourglass<M: Material>(
     let stiffness = physical_stiffness(e / (1.0 - nu * nu), g, 1.0 / inv_v, a);
     let mut power = 0.0;
     for (mode, gam) in GAMMA.iter().enumerate() {
-        let gamma = fb_gamma(gam, x, grad, inv_v);
-        let mut rate = [0.0; 3];
-        for k in 0..8 {
-            for i in 0..3 {
-                rate[i] += v[k][i] * gamma[k];
-            }
-        }
+        let (gamma, rate) = mode_rate(gam, x, v, grad, inv_v);
         let local_rate = frame.map(|e| hex8::dot(e, rate));
         let q = &mut st.hourglass_force[mode];
         let old = *q;

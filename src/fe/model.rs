@@ -80,3 +80,23 @@ pub struct Model {
     /// Initial nodal velocity (same for all nodes).
     pub initial_velocity: Vec3,
 }
+
+impl Model {
+    /// An ice body with nothing acting on it: no gravity, water, supports or loads, the
+    /// default time-step scale 0.9. Add what the problem needs.
+    pub fn new(mesh: Mesh, material: MaterialModel, density: f64, kernel: KernelParams) -> Model {
+        Model {
+            mesh,
+            material,
+            density,
+            kernel,
+            time_step_scale: 0.9,
+            gravity: [0.0; 3],
+            water: None,
+            velocity_bcs: Vec::new(),
+            loads: Vec::new(),
+            mass_damping: 0.0,
+            initial_velocity: [0.0; 3],
+        }
+    }
+}

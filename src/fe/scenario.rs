@@ -155,16 +155,8 @@ fn plate_or_block(case: &Case) -> Result<Model, MeshError> {
 /// An ice body of the case's material and kernel settings, with gravity and nothing else.
 fn ice_model(case: &Case, mesh: Mesh) -> Model {
     Model {
-        mesh,
-        material: material(case),
-        density: case.ice_density_fe(),
-        kernel: kernel(case),
         time_step_scale: case.fe.time_step_scale,
         gravity: [0.0, 0.0, -case.run.gravity],
-        water: None,
-        velocity_bcs: Vec::new(),
-        loads: Vec::new(),
-        mass_damping: 0.0,
-        initial_velocity: [0.0; 3],
+        ..Model::new(mesh, material(case), case.ice_density_fe(), kernel(case))
     }
 }

@@ -708,25 +708,15 @@ mod tests {
     use crate::fe::mesh::block;
 
     fn cube_model() -> Model {
-        Model {
-            mesh: block([0.0; 3], [1.0; 3], [2, 2, 2]).unwrap(),
-            material: MaterialModel::Elastic(Elastic { bulk: 1e6, shear: 5e5 }),
-            density: 1.0,
-            kernel: KernelParams {
-                hourglass: HourglassForm::Viscous,
-                hourglass_coefficient: 0.1,
-                q_quadratic: 1.5,
-                q_linear: 0.06,
-                erode_failed: true,
-            },
-            time_step_scale: 0.9,
-            gravity: [0.0; 3],
-            water: None,
-            velocity_bcs: vec![],
-            loads: vec![],
-            mass_damping: 0.0,
-            initial_velocity: [0.0; 3],
-        }
+        let kernel = KernelParams {
+            hourglass: HourglassForm::Viscous,
+            hourglass_coefficient: 0.1,
+            q_quadratic: 1.5,
+            q_linear: 0.06,
+            erode_failed: true,
+        };
+        let mesh = block([0.0; 3], [1.0; 3], [2, 2, 2]).unwrap();
+        Model::new(mesh, MaterialModel::Elastic(Elastic { bulk: 1e6, shear: 5e5 }), 1.0, kernel)
     }
 
     #[test]
