@@ -20,6 +20,8 @@ pub struct FeBenchResult {
     pub threads: usize,
     pub wall_time_s: f64,
     pub ns_per_element_cycle: f64,
+    /// Share of the step time spent in the element pass (the rest: nodal passes, energies).
+    pub element_share: f64,
 }
 
 /// Seed 002 Table 3 ice (LS-DYNA *MAT_013 card).
@@ -67,6 +69,7 @@ pub fn run_fe(elements: usize, steps: u64, threads: usize) -> Result<FeBenchResu
         sim.step().map_err(|e| e.to_string())?;
     }
     let start = Instant::now();
+    let (steps0, elements0) = (sim.timing.steps_s, sim.timing.elements_s);
     for _ in 0..steps {
         sim.step().map_err(|e| e.to_string())?;
     }
@@ -81,5 +84,6 @@ pub fn run_fe(elements: usize, steps: u64, threads: usize) -> Result<FeBenchResu
         threads: if threads == 0 { rayon::current_num_threads() } else { threads },
         wall_time_s: wall,
         ns_per_element_cycle: 1e9 * wall / cycles,
+        element_share: (sim.timing.elements_s - elements0) / (sim.timing.steps_s - steps0).max(1e-12),
     })
 }

@@ -6,4 +6,5 @@ pub mod bench;
 pub mod case;
 pub mod empirical;
 pub mod fe;
+pub mod hull;
 pub mod io;

@@ -79,8 +79,8 @@ fn main() -> ExitCode {
                 }
                 Ok(r) => {
                     println!(
-                        "fe step: {} elements, {} steps, {} threads: {:.3e} element-cycles/s ({:.0} ns per element-cycle, {:.2} s)",
-                        r.elements, r.steps, r.threads, r.element_cycles_per_s, r.ns_per_element_cycle, r.wall_time_s
+                        "fe step: {} elements, {} steps, {} threads: {:.3e} element-cycles/s ({:.0} ns per element-cycle, {:.2} s; element pass {:.0} % of the step)",
+                        r.elements, r.steps, r.threads, r.element_cycles_per_s, r.ns_per_element_cycle, r.wall_time_s, 100.0 * r.element_share
                     );
                     ExitCode::SUCCESS
                 }

@@ -70,6 +70,12 @@ impl RigidBody {
         })
     }
 
+    /// A body from a checked hull surface (parametric hull, STL or OBJ import), body frame =
+    /// the hull's frame, its origin placed at `position`.
+    pub fn from_surface(name: &str, surface: &crate::hull::TriSurface, position: Vec3) -> Result<Self, RigidError> {
+        Self::from_triangles(name, surface.vertices(), surface.triangles().to_vec(), position)
+    }
+
     /// A box with the given half extents, its centre at `centre` (the reference point).
     pub fn cuboid(name: &str, centre: Vec3, half_extents: Vec3) -> Result<Self, RigidError> {
         let [a, b, c] = half_extents;
