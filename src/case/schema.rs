@@ -385,11 +385,22 @@ pub struct ContactSettings {
     pub dynamic_friction: Option<f64>,
     /// Exponential decay coefficient of the friction with slip speed, s/m (LS-DYNA DC).
     pub decay: f64,
+    /// Ice-ice eroding self-contact on/off, and its Coulomb coefficient (seed 002 Table 5: 0.25).
+    pub self_contact: bool,
+    pub self_friction: f64,
 }
 
 impl Default for ContactSettings {
     fn default() -> Self {
-        Self { stiffness: PenaltyForm::default(), penalty_factor: 0.1, static_friction: None, dynamic_friction: None, decay: 0.0 }
+        Self {
+            stiffness: PenaltyForm::default(),
+            penalty_factor: 0.1,
+            static_friction: None,
+            dynamic_friction: None,
+            decay: 0.0,
+            self_contact: true,
+            self_friction: 0.25,
+        }
     }
 }
 

@@ -153,6 +153,7 @@ fn ranges(case: &Case) -> Vec<Range> {
         // sqrt(f) < 2 keeps a node on its penalty spring stable; 1 is already stiff.
         ("fe.contact.penalty_factor", fe.contact.penalty_factor, Gt(0.0), Le(1.0), ""),
         ("fe.contact.decay", fe.contact.decay, Ge(0.0), Hi::Any, "s/m"),
+        ("fe.contact.self_friction", fe.contact.self_friction, Ge(0.0), Le(1.0), ""),
     ];
     for (key, mu) in [("fe.contact.static_friction", fe.contact.static_friction), ("fe.contact.dynamic_friction", fe.contact.dynamic_friction)] {
         if let Some(mu) = mu {

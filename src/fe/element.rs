@@ -153,7 +153,10 @@ pub fn step<M: Material>(
     let s_mid: Sym = std::array::from_fn(|i| 0.5 * (s[i] + s_old[i]));
     let p_mid = 0.5 * (st.mp.pressure + p_old);
     let avg_vol = 0.5 * (vol + st.volume);
-    st.internal_energy += avg_vol * (contract(&s_mid, &de) - (p_mid + q) * (de[0] + de[1] + de[2]));
+    // Stress power over the step with the trapezoid of the old and new states (deviator,
+    // pressure and bulk viscosity), as the nodes see the forces of both ends of the step.
+    let q_mid = 0.5 * (q + st.viscous_pressure);
+    st.internal_energy += avg_vol * (contract(&s_mid, &de) - (p_mid + q_mid) * (de[0] + de[1] + de[2]));
     st.volume = vol;
     st.viscous_pressure = q;
 
@@ -227,7 +230,15 @@ fn hourglass<M: Material>(
     for (mode, gam) in GAMMA.iter().enumerate() {
         let (gamma, rate) = mode_rate(gam, x, v, grad, inv_v);
         let resultant = match p.hourglass {
-            HourglassForm::Viscous | HourglassForm::Physical => rate.map(|r| viscous * r),
+            HourglassForm::Viscous | HourglassForm::Physical => {
+                // The work uses the mean of the last and the new resultant (kept in
+                // `hourglass_force`): at the 2 dt ringing of a hourglass mode the two nearly
+                // cancel, as they do in the nodal work.
+                let new = rate.map(|r| viscous * r);
+                let old = std::mem::replace(&mut st.hourglass_force[mode], new);
+                power += hex8::dot([0, 1, 2].map(|i| 0.5 * (old[i] - new[i])), rate);
+                new
+            }
             HourglassForm::Stiffness => {
                 let q = &mut st.hourglass_force[mode];
                 // Rotate the stored resultant with the element (q += w x q), then increment;

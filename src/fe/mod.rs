@@ -13,3 +13,4 @@ pub mod recorder;
 pub mod rigid;
 pub mod run;
 pub mod scenario;
+pub mod self_contact;

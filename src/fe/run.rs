@@ -48,6 +48,9 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
     for (body, contact) in setup.bodies {
         sim.add_rigid_body(body, contact);
     }
+    if case.fe.contact.self_contact {
+        sim.enable_self_contact(scenario::self_contact(case));
+    }
     sim.watchdog = Watchdog { max_energy_error: case.fe.max_energy_error, ..Watchdog::default() };
     std::fs::create_dir_all(out_dir)
         .map_err(|e| RunError::Setup(format!("cannot create output directory {}: {e}", out_dir.display())))?;
@@ -132,6 +135,7 @@ fn summary(
         "nodes": sim.x.len(),
         "elements": sim.elements.len(),
         "eroded_elements": sim.eroded_count,
+        "self_contact_nodes_final": sim.self_contact_nodes,
         "dt_initial_s": sim.dt_initial,
         "dt_final_s": sim.dt,
         "element_cycles_per_s": sim.steps as f64 * sim.elements.len() as f64 / wall.max(1e-9),

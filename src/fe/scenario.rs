@@ -18,6 +18,7 @@ use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure};
 use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError, VoxelGrid};
 use crate::fe::rigid::RigidBody;
+use crate::fe::self_contact::SelfContactParams;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
 use crate::fe::water::Water;
 
@@ -83,6 +84,18 @@ pub fn contact(case: &Case, search_depth: f64) -> RigidContact {
         },
         friction: Friction { static_coefficient: stat, dynamic_coefficient: c.dynamic_friction.unwrap_or(stat), decay: c.decay },
         search_depth,
+    }
+}
+
+/// Ice-ice self-contact settings: search depth half an element (a node is never taken to
+/// penetrate the far side of the ice it sits on), Verlet margin a quarter element.
+pub fn self_contact(case: &Case) -> SelfContactParams {
+    let h = case.fe.element_size.min(case.ice.thickness / case.fe.layers as f64);
+    SelfContactParams {
+        penalty_factor: case.fe.contact.penalty_factor,
+        friction: case.fe.contact.self_friction,
+        depth: 0.5 * h,
+        margin: 0.25 * h,
     }
 }
 

@@ -19,6 +19,7 @@ use crate::fe::material::Material;
 use crate::fe::mesh::{Face, Incidence, NO_ELEMENT};
 use crate::fe::model::{MaterialModel, Model};
 use crate::fe::rigid::RigidBody;
+use crate::fe::self_contact::{SelfContact, SelfContactParams};
 
 /// Why a run stopped early.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,7 +106,13 @@ pub struct Simulation {
     /// weighted by the fraction of its nodes in contact), and the number of nodes in contact.
     pub contact_area: Vec<f64>,
     pub contact_nodes_in_contact: Vec<usize>,
+    /// Ice-ice self-contact (`enable_self_contact`) and the number of penetrating nodes in the
+    /// last step.
+    self_contact: Option<(SelfContactParams, SelfContact)>,
+    pub self_contact_nodes: usize,
     contact_nodes: Vec<u32>,
+    /// Nodes of the live exterior faces (the self-contact nodes).
+    surface_nodes: Vec<u32>,
     node_area: Vec<f64>,
     node_volume: Vec<f64>,
     tangential: Vec<Vec<Vec3>>,
@@ -203,7 +210,10 @@ impl Simulation {
             contacts: Vec::new(),
             contact_area: Vec::new(),
             contact_nodes_in_contact: Vec::new(),
+            self_contact: None,
+            self_contact_nodes: 0,
             contact_nodes: Vec::new(),
+            surface_nodes: Vec::new(),
             node_area: vec![0.0; n_nodes],
             node_volume: vec![0.0; n_nodes],
             tangential: Vec::new(),
@@ -252,6 +262,11 @@ impl Simulation {
         self.contact_area.push(0.0);
         self.contact_nodes_in_contact.push(0);
         self.tangential.push(vec![[0.0; 3]; self.x.len()]);
+    }
+
+    /// Turns on ice-ice eroding self-contact.
+    pub fn enable_self_contact(&mut self, params: SelfContactParams) {
+        self.self_contact = Some((params, SelfContact::default()));
     }
 
     /// One explicit step of size `self.dt`.
@@ -479,6 +494,26 @@ impl Simulation {
             self.contact_area[c] = area;
             self.contact_nodes_in_contact[c] = count;
         }
+        self.ice_ice_contact(dt);
+    }
+
+    /// Self-contact forces: node and face nodes get equal and opposite forces; they count as
+    /// contact forces on the ice (the contact energy is their negative work).
+    fn ice_ice_contact(&mut self, dt: f64) {
+        let Some((params, sc)) = self.self_contact.as_mut() else { return };
+        let (nodes, faces, hexes) = (&self.surface_nodes, &self.exterior, &self.model.mesh.hexes);
+        let pens = self.pool.install(|| sc.penetrations(params, nodes, faces, hexes, &self.x, &self.v, &self.mass, dt, self.dt_initial));
+        self.self_contact_nodes = pens.len();
+        for p in pens {
+            let n = p.node as usize;
+            self.f_contact[n] = hex8::add(self.f_contact[n], p.force);
+            self.f_ext[n] = hex8::add(self.f_ext[n], p.force);
+            for (k, &m) in p.face_nodes.iter().enumerate() {
+                let share = p.force.map(|a| -a * p.weights[k]);
+                self.f_contact[m as usize] = hex8::add(self.f_contact[m as usize], share);
+                self.f_ext[m as usize] = hex8::add(self.f_ext[m as usize], share);
+            }
+        }
     }
 
     /// The parallel element loop. Returns (min dt_e, first inverted element, number failed).
@@ -550,6 +585,10 @@ impl Simulation {
                 self.node_area[n as usize] += 0.25 * a;
             }
         }
+        if let Some((_, sc)) = self.self_contact.as_mut() {
+            sc.invalidate();
+        }
+        self.surface_nodes = (0..self.x.len() as u32).filter(|&n| on_surface[n as usize]).collect();
         self.contact_nodes = (0..self.x.len() as u32)
             .filter(|&n| on_surface[n as usize] || (live_elements[n as usize] == 0 && self.mass[n as usize] > 0.0))
             .collect();

@@ -1,0 +1,225 @@
+//! Ice-ice eroding self-contact: nodes of the live ice surface (not the free nodes of fully
+//! eroded elements, which would be found deep behind the faces erosion exposes) against
+//! exterior faces of other, non-adjacent elements (LS-DYNA *CONTACT_ERODING_SINGLE_SURFACE; seed 002 Table 5, friction
+//! 0.25). Broken pieces pressed together are kept from passing through each other.
+//!
+//! Search: (node, face) candidate pairs within `depth + margin` are listed from a uniform
+//! spatial hash of the faces and kept until some node has moved more than `margin / 2` since
+//! the list was built (or the surface changed by erosion): a Verlet list.
+//! Narrow phase: each quad face is split into two triangles; a node penetrates a face when its
+//! projection falls inside a triangle and it lies behind it by less than `depth` (a fraction of
+//! the smallest element length, so that a node is never taken to penetrate the far side of the
+//! ice it sits on). Faces of elements that contain the node are excluded. Among the penetrated
+//! faces the shallowest is the one the node came through.
+//! Force: penalty f_n = k d along the face normal on the node, k = f m*/dt0^2 with
+//! m* = m_node m_face/(m_node + m_face) (mass-based, as for the rigid contact), and the reaction
+//! on the face nodes by the barycentric weights of the projection; Coulomb friction regularised
+//! by the slip in one step, |f_t| = min(mu f_n, k |v_t| dt), opposing the relative tangential
+//! velocity (no stored tangential state).
+//! Limitation: node-to-face penalty on two-triangle faces is not exactly conservative: a node
+//! that crosses to the next triangle or face at another depth, or sits exactly on a vertex of
+//! the other body (node-on-node alignment), gains or loses penalty energy
+//! (tests/ice_ice_self_contact.rs measures -4.4 % of the impact energy for offset blocks).
+
+use std::collections::HashMap;
+
+use rayon::prelude::*;
+
+use crate::fe::hex8::{add, cross, dot, sub, Vec3};
+use crate::fe::mesh::Face;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SelfContactParams {
+    pub penalty_factor: f64,
+    pub friction: f64,
+    /// Deepest penetration recognised, m.
+    pub depth: f64,
+    /// Extra distance of the candidate list, m.
+    pub margin: f64,
+}
+
+/// One penetration: node pushed by `force`, the face's nodes take -force with `weights`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Penetration {
+    pub node: u32,
+    pub face_nodes: [u32; 3],
+    pub weights: [f64; 3],
+    pub force: Vec3,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct SelfContact {
+    /// Candidate faces (indices into the exterior list) of each contact node.
+    candidates: Vec<(u32, Vec<u32>)>,
+    built_at: Vec<Vec3>,
+    valid: bool,
+}
+
+impl SelfContact {
+    /// Forces the next call to rebuild the candidate list (the surface changed).
+    pub fn invalidate(&mut self) {
+        self.valid = false;
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn penetrations(
+        &mut self,
+        p: &SelfContactParams,
+        nodes: &[u32],
+        faces: &[Face],
+        hexes: &[[u32; 8]],
+        x: &[Vec3],
+        v: &[Vec3],
+        mass: &[f64],
+        dt: f64,
+        dt_initial: f64,
+    ) -> Vec<Penetration> {
+        if !self.valid || self.moved_too_far(x, p.margin) {
+            self.rebuild(p, nodes, faces, hexes, x);
+        }
+        let candidates = &self.candidates;
+        let found: Vec<Option<Penetration>> = candidates
+            .par_iter()
+            .map(|(n, list)| {
+                let n = *n as usize;
+                let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
+                for &f in list {
+                    let face = &faces[f as usize].nodes;
+                    for tri in [[face[0], face[1], face[2]], [face[0], face[2], face[3]]] {
+                        if let Some((depth, w, normal)) = behind_triangle(x[n], tri.map(|i| x[i as usize]), p.depth) {
+                            if best.is_none_or(|b| depth < b.0) {
+                                best = Some((depth, tri, w, normal));
+                            }
+                        }
+                    }
+                }
+                best.map(|(depth, tri, w, normal)| {
+                    let m_face: f64 = (0..3).map(|k| w[k] * mass[tri[k] as usize]).sum();
+                    let m_star = mass[n] * m_face / (mass[n] + m_face);
+                    let k = p.penalty_factor * m_star / (dt_initial * dt_initial);
+                    let fn_mag = k * depth;
+                    let v_face = (0..3).fold([0.0; 3], |acc, i| add(acc, v[tri[i] as usize].map(|a| a * w[i])));
+                    let v_rel = sub(v[n], v_face);
+                    let v_t = sub(v_rel, normal.map(|a| a * dot(v_rel, normal)));
+                    let slip = dot(v_t, v_t).sqrt();
+                    let ft = if slip > 0.0 { (p.friction * fn_mag).min(k * slip * dt) / slip } else { 0.0 };
+                    let force = add(normal.map(|a| a * fn_mag), v_t.map(|a| -a * ft));
+                    Penetration { node: n as u32, face_nodes: tri, weights: w, force }
+                })
+            })
+            .collect();
+        found.into_iter().flatten().collect()
+    }
+
+    fn moved_too_far(&self, x: &[Vec3], margin: f64) -> bool {
+        let limit = 0.25 * margin * margin;
+        self.built_at.len() != x.len() || x.par_iter().zip(&self.built_at).any(|(a, b)| {
+            let d = sub(*a, *b);
+            dot(d, d) > limit
+        })
+    }
+
+    fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], x: &[Vec3]) {
+        let reach = p.depth + p.margin;
+        let cell = faces.iter().map(|f| face_span(f, x)).fold(0.0, f64::max).max(reach).max(1e-9);
+        let key = |q: Vec3| q.map(|a| (a / cell).floor() as i64);
+        let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+        for (i, f) in faces.iter().enumerate() {
+            let (lo, hi) = face_box(f, x, reach);
+            let (a, b) = (key(lo), key(hi));
+            for cx in a[0]..=b[0] {
+                for cy in a[1]..=b[1] {
+                    for cz in a[2]..=b[2] {
+                        grid.entry([cx, cy, cz]).or_default().push(i as u32);
+                    }
+                }
+            }
+        }
+        self.candidates = nodes
+            .par_iter()
+            .filter_map(|&n| {
+                let list: Vec<u32> = grid
+                    .get(&key(x[n as usize]))
+                    .map(|fs| {
+                        fs.iter()
+                            .copied()
+                            .filter(|&f| {
+                                let face = &faces[f as usize];
+                                let (lo, hi) = face_box(face, x, reach);
+                                let q = x[n as usize];
+                                (0..3).all(|d| q[d] >= lo[d] && q[d] <= hi[d]) && !hexes[face.elements[0] as usize].contains(&n)
+                            })
+                            .collect()
+                    })
+                    .unwrap_or_default();
+                (!list.is_empty()).then_some((n, list))
+            })
+            .collect();
+        self.built_at = x.to_vec();
+        self.valid = true;
+    }
+}
+
+fn face_box(f: &Face, x: &[Vec3], pad: f64) -> (Vec3, Vec3) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for &n in &f.nodes {
+        for d in 0..3 {
+            lo[d] = lo[d].min(x[n as usize][d] - pad);
+            hi[d] = hi[d].max(x[n as usize][d] + pad);
+        }
+    }
+    (lo, hi)
+}
+
+fn face_span(f: &Face, x: &[Vec3]) -> f64 {
+    let (lo, hi) = face_box(f, x, 0.0);
+    (0..3).map(|d| hi[d] - lo[d]).fold(0.0, f64::max)
+}
+
+/// If q lies behind triangle t (outward normal by the node order) by less than `depth` with
+/// its projection inside t: (penetration depth, barycentric weights, unit outward normal).
+fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64) -> Option<(f64, [f64; 3], Vec3)> {
+    let (e1, e2) = (sub(t[1], t[0]), sub(t[2], t[0]));
+    let n = cross(e1, e2);
+    let area2 = dot(n, n).sqrt();
+    if area2 == 0.0 {
+        return None;
+    }
+    let normal = n.map(|a| a / area2);
+    let signed = dot(sub(q, t[0]), normal);
+    if signed >= 0.0 || -signed > depth {
+        return None;
+    }
+    // Barycentric coordinates of the projection.
+    let r = sub(q, t[0]);
+    let (d11, d12, d22) = (dot(e1, e1), dot(e1, e2), dot(e2, e2));
+    let (r1, r2) = (dot(r, e1), dot(r, e2));
+    let det = d11 * d22 - d12 * d12;
+    let b1 = (d22 * r1 - d12 * r2) / det;
+    let b2 = (d11 * r2 - d12 * r1) / det;
+    let b0 = 1.0 - b1 - b2;
+    // A small tolerance keeps a node that sits on an edge or vertex (round-off either side)
+    // in contact with at least one of the faces that share it.
+    const EDGE_TOLERANCE: f64 = 1e-9;
+    if b0 < -EDGE_TOLERANCE || b1 < -EDGE_TOLERANCE || b2 < -EDGE_TOLERANCE {
+        return None;
+    }
+    Some((-signed, [b0, b1, b2], normal))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn point_behind_a_triangle() {
+        let t = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let (d, w, n) = behind_triangle([0.25, 0.25, -0.1], t, 0.5).unwrap();
+        assert!((d - 0.1).abs() < 1e-15 && n == [0.0, 0.0, 1.0]);
+        assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        assert!(behind_triangle([0.25, 0.25, 0.1], t, 0.5).is_none(), "in front");
+        assert!(behind_triangle([0.25, 0.25, -0.6], t, 0.5).is_none(), "deeper than the search");
+        assert!(behind_triangle([0.9, 0.9, -0.1], t, 0.5).is_none(), "outside the triangle");
+    }
+}
