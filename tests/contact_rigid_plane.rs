@@ -173,3 +173,61 @@ fn eroding_contact_keeps_pushing_after_erosion() {
     // The ice only pushes the plate up (+z), it never pulls it down.
     assert!(forces_after.iter().all(|f| *f >= -1e-6), "the ice pulled on the plate");
 }
+
+/// Rodrigues rotation matrix about the unit axis k by angle a.
+fn rotation(k: [f64; 3], a: f64) -> [[f64; 3]; 3] {
+    let (s, c) = a.sin_cos();
+    let kx = [[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]];
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let kk: f64 = (0..3).map(|m| kx[i][m] * kx[m][j]).sum();
+            (if i == j { 1.0 } else { 0.0 }) + s * kx[i][j] + (1.0 - c) * kk
+        })
+    })
+}
+
+/// Sharp features: a rigid cube with a corner pointing down is pressed 0.05 m into the top face
+/// of a single 1 m ice brick at (0.5, 0.45), where there is no ice node. The node-to-surface
+/// pass alone sees nothing (no ice node is ever inside the cube); the rigid-vertex pass resists
+/// from the step the corner crosses the face: the force on the cube is positive in every later
+/// step, of the size of the penalty force k d of the corner's depth below the face there
+/// (k = 0.1 m_face / dt0^2; within 15 %: the estimate of d from the moved nodes ignores the
+/// tilt of the face triangle, measured 10 %), and the face is pushed down with the corner.
+#[test]
+fn rigid_corner_cannot_cut_through_an_ice_face() {
+    let ice = MaterialModel::Elastic(Elastic { bulk: 5.26e9, shear: 2.2e9 });
+    let mut model = block_model(ice, [1, 1, 1], [1.0, 1.0, 1.0], [0.0; 3], [0.0; 3]);
+    let bottom = model.mesh.nodes_where(|p| p[2] < 1e-9);
+    model.velocity_bcs.push(VelocityBc::fixed("bottom", bottom));
+    let mut sim = Simulation::new(model, 1).unwrap();
+    let a = 0.3;
+    // Rotate the cube diagonal (1, 1, 1) onto -z: the vertex (a, a, a) points down.
+    let u = [1.0 / 3f64.sqrt(); 3];
+    let axis = [-u[1], u[0], 0.0];
+    let norm = (axis[0] * axis[0] + axis[1] * axis[1]).sqrt();
+    let r = rotation(axis.map(|c| c / norm), (-u[2]).acos());
+    let corner = 3f64.sqrt() * a;
+    let mut cube = RigidBody::cuboid("corner", [0.5, 0.45, 1.0 + 0.001 + corner], [a, a, a]).unwrap();
+    cube.rotation = r;
+    cube.velocity = [0.0, 0.0, -1.0];
+    sim.add_rigid_body(cube, contact(0.0));
+    let mut unresisted_steps_below_surface = 0;
+    while sim.time < 0.05 {
+        sim.step().unwrap();
+        let tip = sim.rigid_bodies[0].position[2] - corner;
+        if tip < 1.0 - 1e-4 && sim.rigid_bodies[0].force[2] <= 0.0 {
+            unresisted_steps_below_surface += 1;
+        }
+    }
+    let tip = sim.rigid_bodies[0].position[2] - corner;
+    // The corner lies in the face triangle of the top nodes (0,0), (1,0), (1,1) with barycentric
+    // weights 0.5, 0.05, 0.45: the face height there, from the moved nodes.
+    let node_at = |x: f64, y: f64| (0..sim.x.len()).find(|&n| sim.model.mesh.coords[n] == [x, y, 1.0]).unwrap();
+    let face_z = 0.5 * sim.x[node_at(0.0, 0.0)][2] + 0.05 * sim.x[node_at(1.0, 0.0)][2] + 0.45 * sim.x[node_at(1.0, 1.0)][2];
+    let k = 0.1 * sim.mass[node_at(0.0, 0.0)] / (sim.dt_initial * sim.dt_initial);
+    let expected = k * (face_z - tip);
+    let force = sim.rigid_bodies[0].force[2];
+    assert_eq!(unresisted_steps_below_surface, 0, "the corner moved through the face unresisted");
+    assert!((force - expected).abs() < 0.15 * expected, "force {force} N vs penalty k d = {expected} N");
+    assert!(face_z < 1.0 - 0.01, "the face was not pushed: {face_z}");
+}

@@ -145,3 +145,91 @@ fn node_force(c: &RigidContact, body: &RigidBody, inp: &ContactInput, n: usize, 
     *ft = trial;
     NodeContact { force: add(normal.map(|a| a * fn_mag), trial), normal_force: fn_mag, depth }
 }
+
+/// A rigid-body vertex inside the ice: `force` acts on the body at `vertex` (world), and
+/// its negative on the ice face nodes with `weights`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VertexContact {
+    pub vertex: Vec3,
+    pub face_nodes: [u32; 3],
+    pub weights: [f64; 3],
+    pub force: Vec3,
+}
+
+/// Rigid vertices against the ice faces: sharp features of a body (a stem, a wedge tip) whose
+/// vertices enter the ice between ice nodes are pushed back out of the face they crossed, so
+/// they cannot cut through. Same penalty and depth as the node-to-surface pass, k = f m / dt0^2
+/// with m the face's mass at the projection; frictionless (the node pass carries friction).
+pub fn rigid_vertices_on_faces(
+    c: &RigidContact,
+    body: &RigidBody,
+    faces: &[crate::fe::mesh::Face],
+    x: &[Vec3],
+    mass: &[f64],
+    dt_initial: f64,
+) -> Vec<VertexContact> {
+    let depth = c.search_depth;
+    // Broad phase: the vertices inside the ice surface's bounding box.
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for f in faces {
+        for &n in &f.nodes {
+            for d in 0..3 {
+                lo[d] = lo[d].min(x[n as usize][d] - depth);
+                hi[d] = hi[d].max(x[n as usize][d] + depth);
+            }
+        }
+    }
+    let (blo, bhi) = body.world_aabb(0.0);
+    if (0..3).any(|d| bhi[d] < lo[d] || blo[d] > hi[d]) {
+        return Vec::new();
+    }
+    let vertices: Vec<Vec3> = body
+        .surface
+        .vertices()
+        .iter()
+        .map(|p| add(body.position, body.to_world_vector([p.x, p.y, p.z])))
+        .filter(|w| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
+        .collect();
+    if vertices.is_empty() {
+        return Vec::new();
+    }
+    let boxes: Vec<(Vec3, Vec3)> = faces
+        .iter()
+        .map(|f| {
+            let (mut a, mut b) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+            for &n in &f.nodes {
+                for d in 0..3 {
+                    a[d] = a[d].min(x[n as usize][d] - depth);
+                    b[d] = b[d].max(x[n as usize][d] + depth);
+                }
+            }
+            (a, b)
+        })
+        .collect();
+    vertices
+        .par_iter()
+        .filter_map(|&w| {
+            let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
+            for (f, (a, b)) in faces.iter().zip(&boxes) {
+                if (0..3).any(|d| w[d] < a[d] || w[d] > b[d]) {
+                    continue;
+                }
+                let q = f.nodes;
+                for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
+                    if let Some((d, wts, normal)) = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth) {
+                        if best.is_none_or(|b| d < b.0) {
+                            best = Some((d, tri, wts, normal));
+                        }
+                    }
+                }
+            }
+            best.map(|(d, tri, wts, normal)| {
+                let m_face: f64 = (0..3).map(|k| wts[k] * mass[tri[k] as usize]).sum();
+                let k = match c.stiffness {
+                    PenaltyStiffness::Mass(f) | PenaltyStiffness::Geometric(f) => f * m_face / (dt_initial * dt_initial),
+                };
+                VertexContact { vertex: w, face_nodes: tri, weights: wts, force: normal.map(|a| a * k * d) }
+            })
+        })
+        .collect()
+}

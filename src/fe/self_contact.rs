@@ -179,7 +179,7 @@ fn face_span(f: &Face, x: &[Vec3]) -> f64 {
 
 /// If q lies behind triangle t (outward normal by the node order) by less than `depth` with
 /// its projection inside t: (penetration depth, barycentric weights, unit outward normal).
-fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64) -> Option<(f64, [f64; 3], Vec3)> {
+pub(crate) fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64) -> Option<(f64, [f64; 3], Vec3)> {
     let (e1, e2) = (sub(t[1], t[0]), sub(t[2], t[0]));
     let n = cross(e1, e2);
     let area2 = dot(n, n).sqrt();
@@ -199,9 +199,10 @@ fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64) -> Option<(f64, [f64; 3], 
     let b1 = (d22 * r1 - d12 * r2) / det;
     let b2 = (d11 * r2 - d12 * r1) / det;
     let b0 = 1.0 - b1 - b2;
-    // A small tolerance keeps a node that sits on an edge or vertex (round-off either side)
-    // in contact with at least one of the faces that share it.
-    const EDGE_TOLERANCE: f64 = 1e-9;
+    // A tolerance of 1e-3 of the triangle keeps a point that sits on an edge, a vertex or the
+    // diagonal of a warped quad (where round-off and the tilt of the two triangles can put it
+    // just outside both) in contact with at least one of them.
+    const EDGE_TOLERANCE: f64 = 1e-3;
     if b0 < -EDGE_TOLERANCE || b1 < -EDGE_TOLERANCE || b2 < -EDGE_TOLERANCE {
         return None;
     }

@@ -477,6 +477,18 @@ impl Simulation {
                     moment = hex8::sub(moment, hex8::cross(hex8::sub(self.x[n], body.position), nc.force));
                 }
             }
+            // Rigid vertices that entered the ice between its nodes.
+            let vertex_hits = self.pool.install(|| contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.x, &self.mass, self.dt_initial));
+            for vc in &vertex_hits {
+                force = hex8::add(force, vc.force);
+                moment = hex8::add(moment, hex8::cross(hex8::sub(vc.vertex, body.position), vc.force));
+                for (k, &m) in vc.face_nodes.iter().enumerate() {
+                    let share = vc.force.map(|a| -a * vc.weights[k]);
+                    let m = m as usize;
+                    self.f_contact[m] = hex8::add(self.f_contact[m], share);
+                    self.f_ext[m] = hex8::add(self.f_ext[m], share);
+                }
+            }
             let area: f64 = self
                 .exterior
                 .iter()
