@@ -146,6 +146,10 @@ fn node_force(c: &RigidContact, body: &RigidBody, inp: &ContactInput, n: usize, 
     NodeContact { force: add(normal.map(|a| a * fn_mag), trial), normal_force: fn_mag, depth }
 }
 
+/// Barycentric band of the rigid-vertex test: 1e-3 of the triangle, so that a vertex on the
+/// diagonal of a warped quad (just outside both of its triangles once they tilt apart) is kept.
+const VERTEX_EDGE_TOLERANCE: f64 = 1e-3;
+
 /// A rigid-body vertex inside the ice: `force` acts on the body at `vertex` (world), and
 /// its negative on the ice face nodes with `weights`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -216,7 +220,7 @@ pub fn rigid_vertices_on_faces(
                 }
                 let q = f.nodes;
                 for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
-                    if let Some((d, wts, normal)) = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth) {
+                    if let Some((d, wts, normal)) = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth, VERTEX_EDGE_TOLERANCE) {
                         if best.is_none_or(|b| d < b.0) {
                             best = Some((d, tri, wts, normal));
                         }

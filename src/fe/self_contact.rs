@@ -28,6 +28,12 @@ use rayon::prelude::*;
 use crate::fe::hex8::{add, cross, dot, sub, Vec3};
 use crate::fe::mesh::Face;
 
+/// Barycentric tolerance of the node-to-face test: round-off only. A node exactly on an edge or
+/// vertex stays in contact with one of the faces sharing it; a wider band would catch nodes
+/// beside a face's edge and feed penalty energy in (measured: 1e-3 turns the -4.4 % contact
+/// energy of tests/ice_ice_self_contact.rs into -37 %).
+const NODE_EDGE_TOLERANCE: f64 = 1e-9;
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SelfContactParams {
     pub penalty_factor: f64,
@@ -86,7 +92,7 @@ impl SelfContact {
                 for &f in list {
                     let face = &faces[f as usize].nodes;
                     for tri in [[face[0], face[1], face[2]], [face[0], face[2], face[3]]] {
-                        if let Some((depth, w, normal)) = behind_triangle(x[n], tri.map(|i| x[i as usize]), p.depth) {
+                        if let Some((depth, w, normal)) = behind_triangle(x[n], tri.map(|i| x[i as usize]), p.depth, NODE_EDGE_TOLERANCE) {
                             if best.is_none_or(|b| depth < b.0) {
                                 best = Some((depth, tri, w, normal));
                             }
@@ -178,8 +184,9 @@ fn face_span(f: &Face, x: &[Vec3]) -> f64 {
 }
 
 /// If q lies behind triangle t (outward normal by the node order) by less than `depth` with
-/// its projection inside t: (penetration depth, barycentric weights, unit outward normal).
-pub(crate) fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64) -> Option<(f64, [f64; 3], Vec3)> {
+/// its projection inside t, up to `edge_tolerance` in barycentric coordinates: (penetration
+/// depth, barycentric weights, unit outward normal).
+pub(crate) fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64, edge_tolerance: f64) -> Option<(f64, [f64; 3], Vec3)> {
     let (e1, e2) = (sub(t[1], t[0]), sub(t[2], t[0]));
     let n = cross(e1, e2);
     let area2 = dot(n, n).sqrt();
@@ -199,11 +206,7 @@ pub(crate) fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64) -> Option<(f64,
     let b1 = (d22 * r1 - d12 * r2) / det;
     let b2 = (d11 * r2 - d12 * r1) / det;
     let b0 = 1.0 - b1 - b2;
-    // A tolerance of 1e-3 of the triangle keeps a point that sits on an edge, a vertex or the
-    // diagonal of a warped quad (where round-off and the tilt of the two triangles can put it
-    // just outside both) in contact with at least one of them.
-    const EDGE_TOLERANCE: f64 = 1e-3;
-    if b0 < -EDGE_TOLERANCE || b1 < -EDGE_TOLERANCE || b2 < -EDGE_TOLERANCE {
+    if b0 < -edge_tolerance || b1 < -edge_tolerance || b2 < -edge_tolerance {
         return None;
     }
     Some((-signed, [b0, b1, b2], normal))
@@ -216,11 +219,12 @@ mod tests {
     #[test]
     fn point_behind_a_triangle() {
         let t = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
-        let (d, w, n) = behind_triangle([0.25, 0.25, -0.1], t, 0.5).unwrap();
+        let (d, w, n) = behind_triangle([0.25, 0.25, -0.1], t, 0.5, 0.0).unwrap();
         assert!((d - 0.1).abs() < 1e-15 && n == [0.0, 0.0, 1.0]);
         assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15);
-        assert!(behind_triangle([0.25, 0.25, 0.1], t, 0.5).is_none(), "in front");
-        assert!(behind_triangle([0.25, 0.25, -0.6], t, 0.5).is_none(), "deeper than the search");
-        assert!(behind_triangle([0.9, 0.9, -0.1], t, 0.5).is_none(), "outside the triangle");
+        assert!(behind_triangle([0.25, 0.25, 0.1], t, 0.5, 0.0).is_none(), "in front");
+        assert!(behind_triangle([0.25, 0.25, -0.6], t, 0.5, 0.0).is_none(), "deeper than the search");
+        assert!(behind_triangle([0.9, 0.9, -0.1], t, 0.5, 0.0).is_none(), "outside the triangle");
+        assert!(behind_triangle([0.5005, 0.5005, -0.1], t, 0.5, 1e-3).is_some(), "within the edge band");
     }
 }
