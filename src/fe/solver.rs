@@ -347,7 +347,6 @@ impl Simulation {
         self.energy.external_work = self.work_on_ice - self.work_contact_on_ice + self.work_drivers;
         self.energy.kinetic = partial.iter().map(|p| p.2).sum();
         self.steps += 1;
-        self.update_element_energies();
         self.energy.update_scale();
         self.dt = self.model.time_step_scale * dt_min;
         self.check()?;
@@ -358,8 +357,12 @@ impl Simulation {
     /// accelerations at the current x and half-step v. Returns min dt_e.
     fn forces(&mut self, dt: f64) -> Result<f64, SolverError> {
         let started = Instant::now();
-        let (dt_min, inverted, failed) = self.element_pass(dt);
+        let pass = self.element_pass(dt);
         self.timing.elements_s += started.elapsed().as_secs_f64();
+        let (dt_min, inverted, failed) = (pass.dt_min, pass.inverted, pass.failed);
+        self.energy.internal = pass.internal;
+        self.energy.hourglass = pass.hourglass;
+        self.energy.eroded += pass.eroded_now;
         if let Some((element, volume)) = inverted {
             let time = self.time + dt;
             if volume.is_nan() {
@@ -528,8 +531,8 @@ impl Simulation {
         }
     }
 
-    /// The parallel element loop. Returns (min dt_e, first inverted element, number failed).
-    fn element_pass(&mut self, dt: f64) -> (f64, Option<(usize, f64)>, usize) {
+    /// The parallel element loop.
+    fn element_pass(&mut self, dt: f64) -> PassSummary {
         let (x, v, mesh) = (&self.x, &self.v, &self.model.mesh);
         let kernel = self.model.kernel;
         let water = self.model.water;
@@ -632,29 +635,6 @@ impl Simulation {
         self.v.iter().zip(&self.mass).map(|(v, m)| 0.5 * m * hex8::dot(*v, *v)).sum()
     }
 
-    /// Internal, hourglass and eroded energy: chunked sums over the elements.
-    fn update_element_energies(&mut self) {
-        let elements = &self.elements;
-        let partial: Vec<[f64; 3]> = self.pool.install(|| {
-            elements
-                .par_chunks(NODE_CHUNK)
-                .map(|els| {
-                    els.iter().fold([0.0; 3], |acc, e| {
-                        if e.alive {
-                            [acc[0] + e.internal_energy, acc[1] + e.hourglass_energy, acc[2]]
-                        } else {
-                            [acc[0], acc[1], acc[2] + e.internal_energy + e.hourglass_energy]
-                        }
-                    })
-                })
-                .collect()
-        });
-        let total = partial.iter().fold([0.0; 3], |acc, p| hex8::add(acc, *p));
-        self.energy.internal = total[0];
-        self.energy.hourglass = total[1];
-        self.energy.eroded = total[2];
-    }
-
     fn first_non_finite_node(&self) -> usize {
         (0..self.x.len()).find(|&n| !(self.x[n].iter().chain(&self.v[n]).all(|a| a.is_finite()))).unwrap_or(0)
     }
@@ -693,18 +673,16 @@ fn element_loop<M: Material>(
     forces: &mut [[Vec3; 8]],
     buoyancy: &mut [f64],
     events: &mut [u8],
-) -> (f64, Option<(usize, f64)>, usize) {
+) -> PassSummary {
     const CHUNK: usize = 256;
-    elements
+    let chunks: Vec<PassSummary> = elements
         .par_chunks_mut(CHUNK)
         .zip(forces.par_chunks_mut(CHUNK))
         .zip(buoyancy.par_chunks_mut(CHUNK))
         .zip(events.par_chunks_mut(CHUNK))
         .enumerate()
         .map(|(c, (((els, fs), bs), evs))| {
-            let mut dt_min = f64::INFINITY;
-            let mut inverted = None;
-            let mut failed = 0;
+            let mut sum = PassSummary::default();
             for (i, (((st, f), b), ev)) in els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut()).enumerate() {
                 let e = c * CHUNK + i;
                 let hex = &mesh.hexes[e];
@@ -715,26 +693,57 @@ fn element_loop<M: Material>(
                     Some(w) if st.alive => w.nodal_buoyancy(&xe, st.volume),
                     _ => 0.0,
                 };
-                dt_min = dt_min.min(dt_e);
+                sum.dt_min = sum.dt_min.min(dt_e);
+                if st.alive {
+                    sum.internal += st.internal_energy;
+                    sum.hourglass += st.hourglass_energy;
+                }
                 match event {
                     Event::None => {}
                     Event::Failed => {
-                        failed += 1;
+                        sum.failed += 1;
                         *ev = EVENT_FAILED;
+                        if !st.alive {
+                            sum.eroded_now += st.internal_energy + st.hourglass_energy;
+                        }
                     }
                     Event::Inverted(vol) => {
-                        if inverted.is_none() {
-                            inverted = Some((e, vol));
+                        if sum.inverted.is_none() {
+                            sum.inverted = Some((e, vol));
                         }
                     }
                 }
             }
-            (dt_min, inverted, failed)
+            sum
         })
-        .reduce(
-            || (f64::INFINITY, None, 0),
-            |a, b| (a.0.min(b.0), first_by_index(a.1, b.1), a.2 + b.2),
-        )
+        .collect();
+    // Combined in chunk order: the sums do not depend on the thread count.
+    chunks.into_iter().fold(PassSummary::default(), |a, b| PassSummary {
+        dt_min: a.dt_min.min(b.dt_min),
+        inverted: first_by_index(a.inverted, b.inverted),
+        failed: a.failed + b.failed,
+        internal: a.internal + b.internal,
+        hourglass: a.hourglass + b.hourglass,
+        eroded_now: a.eroded_now + b.eroded_now,
+    })
+}
+
+/// What one element pass found: the stable step, the first inverted element, the failures,
+/// and the energies of the live elements (and of those that eroded in this pass).
+#[derive(Debug, Clone, Copy)]
+struct PassSummary {
+    dt_min: f64,
+    inverted: Option<(usize, f64)>,
+    failed: usize,
+    internal: f64,
+    hourglass: f64,
+    eroded_now: f64,
+}
+
+impl Default for PassSummary {
+    fn default() -> Self {
+        PassSummary { dt_min: f64::INFINITY, inverted: None, failed: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0 }
+    }
 }
 
 fn face_area(f: &Face, x: &[Vec3]) -> f64 {
