@@ -264,6 +264,11 @@ impl Simulation {
         self.tangential.push(vec![[0.0; 3]; self.x.len()]);
     }
 
+    /// Whether any contact (rigid bodies or ice-ice) is active.
+    fn has_contact(&self) -> bool {
+        !self.contacts.is_empty() || self.self_contact.is_some()
+    }
+
     /// Turns on ice-ice eroding self-contact.
     pub fn enable_self_contact(&mut self, params: SelfContactParams) {
         self.self_contact = Some((params, SelfContact::default()));
@@ -312,6 +317,7 @@ impl Simulation {
         let (v, a, m) = (&mut self.v, &self.a, &self.mass);
         let (f_old, f_new) = (&self.f_ext_old, &self.f_ext);
         let (fc_old, fc_new) = (&self.f_contact_old, &self.f_contact);
+        let with_contact = !self.contacts.is_empty() || self.self_contact.is_some();
         let partial: Vec<(f64, f64, f64)> = self.pool.install(|| {
             v.par_chunks_mut(NODE_CHUNK)
                 .enumerate()
@@ -321,7 +327,9 @@ impl Simulation {
                         let n = c * NODE_CHUNK + i;
                         for d in 0..3 {
                             work += dt * v[d] * 0.5 * (f_old[n][d] + f_new[n][d]);
-                            contact_work += dt * v[d] * 0.5 * (fc_old[n][d] + fc_new[n][d]);
+                            if with_contact {
+                                contact_work += dt * v[d] * 0.5 * (fc_old[n][d] + fc_new[n][d]);
+                            }
                             v[d] = match prescribed[n][d] {
                                 FREE => v[d] + 0.5 * dt * a[n][d],
                                 b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_new),
@@ -450,6 +458,9 @@ impl Simulation {
     /// `f_ext`, reactions, contact area and node count per body. No contact at t = 0 (the
     /// mass-based stiffness needs a step).
     fn contact_forces(&mut self, dt: f64) {
+        if !self.has_contact() {
+            return;
+        }
         self.f_contact.iter_mut().for_each(|f| *f = [0.0; 3]);
         if dt <= 0.0 {
             return;
