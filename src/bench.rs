@@ -5,7 +5,7 @@
 
 use std::time::Instant;
 
-use crate::fe::element::{HourglassForm, KernelParams};
+use crate::fe::element::KernelParams;
 use crate::fe::material::ElasticPlasticFailure;
 use crate::fe::mesh::{block, MeshError};
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
@@ -46,13 +46,7 @@ pub fn block_model(elements: usize) -> Result<Model, MeshError> {
     let top = mesh.nodes_where(|p| p[2] > side - 1e-9);
     mesh.node_sets.insert("bottom".into(), bottom.clone());
     mesh.node_sets.insert("top".into(), top.clone());
-    let kernel = KernelParams {
-        hourglass: HourglassForm::Viscous,
-        hourglass_coefficient: 0.1,
-        q_quadratic: 1.5,
-        q_linear: 0.06,
-        erode_failed: true,
-    };
+    let kernel = KernelParams::default();
     let top_bc = VelocityBc { name: "top".into(), nodes: top, components: [false, false, true], velocity: [0.0, 0.0, -10.0], ramp_time: 0.0 };
     Ok(Model {
         gravity: [0.0, 0.0, -9.81],

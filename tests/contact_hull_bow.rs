@@ -6,7 +6,7 @@
 //! within 2 %, the trapezoid-vs-central-difference timing of the impulse sum).
 
 use shipice::fe::contact::{Friction, PenaltyStiffness, RigidContact};
-use shipice::fe::element::{HourglassForm, KernelParams};
+use shipice::fe::element::KernelParams;
 use shipice::fe::material::Elastic;
 use shipice::fe::mesh::block;
 use shipice::fe::model::{MaterialModel, Model};
@@ -20,7 +20,7 @@ fn towed_hull_meets_and_pushes_an_ice_block() {
     // Ice block 2 x 2 x 1 m with its top at the waterline, 0.05 m ahead of the stem there (the
     // raked stem lies further aft below the waterline and further forward above it).
     let mesh = block([stem_x + 0.05, -1.0, draught - 1.0], [2.0, 2.0, 1.0], [4, 4, 2]).unwrap();
-    let kernel = KernelParams { hourglass: HourglassForm::Viscous, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true };
+    let kernel = KernelParams::default();
     let model = Model::new(mesh, MaterialModel::Elastic(Elastic { bulk: 5.26e7, shear: 2.2e7 }), 910.0, kernel);
     let mut sim = Simulation::new(model, 1).unwrap();
     let mut body = RigidBody::from_surface("hull", &hull, [0.0; 3]).unwrap();

@@ -14,7 +14,7 @@
 //!    the first erosion: the newly exposed elements are contacted at once.
 
 use shipice::fe::contact::{Friction, PenaltyStiffness, RigidContact};
-use shipice::fe::element::{HourglassForm, KernelParams};
+use shipice::fe::element::KernelParams;
 use shipice::fe::material::{Elastic, ElasticPlasticFailure};
 use shipice::fe::mesh::block;
 use shipice::fe::model::{MaterialModel, Model, VelocityBc};
@@ -22,7 +22,7 @@ use shipice::fe::rigid::RigidBody;
 use shipice::fe::solver::Simulation;
 
 fn kernel() -> KernelParams {
-    KernelParams { hourglass: HourglassForm::Viscous, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true }
+    KernelParams::default()
 }
 
 fn block_model(material: MaterialModel, n: [usize; 3], size: [f64; 3], gravity: [f64; 3], v0: [f64; 3]) -> Model {

@@ -12,7 +12,7 @@
 //! face, to the next at a different depth). Without self-contact
 //! the same blocks interpenetrate: the check that the test can fail.
 
-use shipice::fe::element::{HourglassForm, KernelParams};
+use shipice::fe::element::KernelParams;
 use shipice::fe::material::Elastic;
 use shipice::fe::mesh::{block, Mesh};
 use shipice::fe::model::{MaterialModel, Model};
@@ -30,7 +30,7 @@ fn two_blocks() -> Mesh {
 }
 
 fn run(self_contact: bool) -> (f64, f64, f64, f64, f64) {
-    let kernel = KernelParams { hourglass: HourglassForm::Viscous, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true };
+    let kernel = KernelParams::default();
     let mesh = two_blocks();
     let n_a = 125;
     let mut sim = Simulation::new(Model::new(mesh, MaterialModel::Elastic(Elastic { bulk: 5.0e7, shear: 3.0e7 }), 910.0, kernel), 1).unwrap();

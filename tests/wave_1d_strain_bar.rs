@@ -41,7 +41,7 @@
 //! plastic front 2406.1 m/s (+0.08 % of sqrt(K/rho)), plateau behind it within 0.09 % of
 //! 22.66 MPa, eps_p on the shelf 1.2e-6 (against 2.4e-3 behind the plastic front).
 
-use shipice::fe::element::{HourglassForm, KernelParams};
+use shipice::fe::element::KernelParams;
 use shipice::fe::material::{Elastic, ElasticPlasticFailure};
 use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, VelocityBc};
@@ -69,13 +69,7 @@ fn model(material: MaterialModel, v0: f64) -> Model {
         mesh,
         material,
         density: RHO,
-        kernel: KernelParams {
-            hourglass: HourglassForm::Viscous,
-            hourglass_coefficient: 0.1,
-            q_quadratic: 1.5,
-            q_linear: 0.06,
-            erode_failed: true,
-        },
+        kernel: KernelParams::default(),
         time_step_scale: 0.9,
         gravity: [0.0; 3],
         water: None,

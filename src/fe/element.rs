@@ -7,6 +7,20 @@
 use crate::fe::hex8::{self, Vec3, GAMMA};
 use crate::fe::material::{contract, Material, MaterialPoint, Sym};
 
+impl Default for KernelParams {
+    /// LS-DYNA-like defaults: viscous FB hourglass Q_H = 0.1, bulk viscosity Q1 = 1.5,
+    /// Q2 = 0.06, failed elements eroded.
+    fn default() -> Self {
+        KernelParams {
+            hourglass: HourglassForm::Viscous,
+            hourglass_coefficient: 0.1,
+            q_quadratic: 1.5,
+            q_linear: 0.06,
+            erode_failed: true,
+        }
+    }
+}
+
 /// Flanagan-Belytschko hourglass control with the orthogonalised vectors
 /// gamma = Gamma - (Gamma . x) b / V (FB 1981; LS-DYNA IHQ=3 / IHQ=5 analogues).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,7 +37,7 @@ pub enum HourglassForm {
     Physical,
 }
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KernelParams {
     pub hourglass: HourglassForm,
     /// Q_H, default 0.1 (LS-DYNA QM / OpenRadioss /PROP/SOLID default).

@@ -774,18 +774,12 @@ fn first_by_index(a: Option<(usize, f64)>, b: Option<(usize, f64)>) -> Option<(u
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fe::element::{HourglassForm, KernelParams};
+    use crate::fe::element::KernelParams;
     use crate::fe::material::Elastic;
     use crate::fe::mesh::block;
 
     fn cube_model() -> Model {
-        let kernel = KernelParams {
-            hourglass: HourglassForm::Viscous,
-            hourglass_coefficient: 0.1,
-            q_quadratic: 1.5,
-            q_linear: 0.06,
-            erode_failed: true,
-        };
+        let kernel = KernelParams::default();
         let mesh = block([0.0; 3], [1.0; 3], [2, 2, 2]).unwrap();
         Model::new(mesh, MaterialModel::Elastic(Elastic { bulk: 1e6, shear: 5e5 }), 1.0, kernel)
     }
