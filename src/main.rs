@@ -60,6 +60,8 @@ enum BenchWhat {
 
 /// Exit status of a run stopped by the numerical watchdog (partial results kept).
 const EXIT_NUMERICAL: u8 = 3;
+/// Exit status of a run stopped by Ctrl-C / SIGTERM (results so far kept): 128 + SIGINT.
+const EXIT_INTERRUPTED: u8 = 130;
 
 fn main() -> ExitCode {
     match Cli::parse().command {
@@ -118,6 +120,7 @@ fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, overrides: Vec<String>,
     if loaded.case.mode == Mode::Reduced {
         return fail(&"mode = \"reduced\" is not available in this version (issue 3); use mode = \"fe\"");
     }
+    shipice::fe::run::install_interrupt_handler();
     println!("shipice {}: {} -> {}", env!("CARGO_PKG_VERSION"), loaded.source_name, out.display());
     println!("  {}", loaded.case.title);
     match shipice::fe::run::run(&loaded, &out, !quiet) {
@@ -133,6 +136,10 @@ fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, overrides: Vec<String>,
         Err(e @ shipice::fe::run::RunError::Numerical(_)) => {
             eprintln!("error: {e}");
             ExitCode::from(EXIT_NUMERICAL)
+        }
+        Err(e @ shipice::fe::run::RunError::Interrupted(_)) => {
+            eprintln!("{e}");
+            ExitCode::from(EXIT_INTERRUPTED)
         }
         Err(e) => fail(&e),
     }

@@ -6,7 +6,9 @@
 //!   non-zero with a message naming the key and the file and line, and never panics;
 //! - a run stopped by the watchdog (energy-error limit set absurdly low) exits with status 3,
 //!   names the quantity, and keeps a complete summary.json and results.h5 on disk;
-//! - `check` accepts a valid case; `bench fe --json` prints the documented keys.
+//! - `check` accepts a valid case; `bench fe --json` prints the documented keys;
+//! - SIGINT (Ctrl-C) stops a run at the end of a step with exit status 130, summary.json says
+//!   "interrupted" and results.h5 is complete (read back with h5py unless SHIPICE_SKIP_H5PY=1).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -101,4 +103,35 @@ fn check_accepts_a_valid_case_and_bench_prints_json() {
     }
     assert_eq!(j["elements"], 512);
     assert_eq!(j["threads"], 1);
+}
+
+#[test]
+fn interrupted_run_keeps_readable_results() {
+    let out = scratch("interrupt");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_shipice"))
+        .args(["run", "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=100"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the first frame has been written, then send SIGINT.
+    let t0 = std::time::Instant::now();
+    while !out.join("summary.json").exists() && !out.join("results.h5").exists() && t0.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let killed = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    let s = summary(&out);
+    assert_eq!(s["status"], "interrupted");
+    assert!(s["simulated_time_s"].as_f64().unwrap() < 100.0);
+    if std::env::var("SHIPICE_SKIP_H5PY").is_err() {
+        let py = Command::new("python3")
+            .args(["-c", "import sys, h5py; f = h5py.File(sys.argv[1], 'r'); print(f['time_history/data'].shape)", out.join("results.h5").to_str().unwrap()])
+            .output()
+            .expect("python3 runs");
+        assert!(py.status.success(), "h5py could not read results.h5: {}", String::from_utf8_lossy(&py.stderr));
+    }
 }

@@ -4,6 +4,7 @@
 //! step stays on disk and summary.json says why it stopped.
 
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use serde_json::json;
@@ -13,12 +14,23 @@ use crate::fe::recorder::Recorder;
 use crate::fe::scenario;
 use crate::fe::solver::{Simulation, Watchdog};
 
+/// Set by Ctrl-C / SIGTERM (`install_interrupt_handler`): the run stops at the end of the
+/// current step, writes everything recorded and reports `RunError::Interrupted`.
+static STOP_REQUESTED: AtomicBool = AtomicBool::new(false);
+
+/// Installs the Ctrl-C / SIGTERM handler (once per process; later calls are ignored).
+pub fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| STOP_REQUESTED.store(true, Ordering::SeqCst));
+}
+
 #[derive(Debug)]
 pub enum RunError {
     Setup(String),
     Output(crate::io::IoError),
     /// The solver stopped; the partial results are on disk.
     Numerical(crate::fe::solver::SolverError),
+    /// Stopped by Ctrl-C / SIGTERM at simulated time t; the results so far are on disk.
+    Interrupted(f64),
 }
 
 impl std::fmt::Display for RunError {
@@ -27,6 +39,7 @@ impl std::fmt::Display for RunError {
             RunError::Setup(m) => write!(f, "model setup failed: {m}"),
             RunError::Output(e) => write!(f, "writing results failed: {e}"),
             RunError::Numerical(e) => write!(f, "run stopped: {e} (results up to the last good step are kept)"),
+            RunError::Interrupted(t) => write!(f, "run interrupted at t = {t:.6e} s; the results so far are written"),
         }
     }
 }
@@ -68,6 +81,9 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
     while sim.time < end * (1.0 - 1e-12) {
         // Land exactly on frame times and on the end time.
         sim.dt = sim.dt.min(next_frame.min(end) - sim.time).max(1e-3 * sim.dt_initial);
+        if STOP_REQUESTED.load(Ordering::SeqCst) {
+            break;
+        }
         if let Err(e) = sim.step() {
             failure = Some(e);
             break;
@@ -95,10 +111,15 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
         rec.record_history(&sim);
     }
     rec.write(&sim)?;
-    let summary = summary(loaded, &sim, &rec, wall.elapsed().as_secs_f64(), threads, failure.as_ref());
+    let interrupted = failure.is_none() && STOP_REQUESTED.load(Ordering::SeqCst);
+    let mut summary = summary(loaded, &sim, &rec, wall.elapsed().as_secs_f64(), threads, failure.as_ref());
+    if interrupted {
+        summary["status"] = "interrupted".into();
+    }
     crate::io::write_summary(&out_dir.join("summary.json"), &summary)?;
     match failure {
         Some(e) => Err(RunError::Numerical(e)),
+        None if interrupted => Err(RunError::Interrupted(sim.time)),
         None => Ok(summary),
     }
 }
