@@ -230,6 +230,11 @@ fn hull_file(c: &Checker, ship: &Ship, base_dir: &Path) -> Result<(), CaseError>
         let message = format!("{shown}: file not found ({})", full.display());
         return Err(c.error("ship.hull_file", message));
     }
+    // The hull must be a closed, outward-oriented surface (holes and inverted normals are
+    // reported with the hull file's own line).
+    if let Err(e) = crate::hull::import(&full) {
+        return Err(c.error("ship.hull_file", format!("{shown}: not a usable hull: {e}")));
+    }
     Ok(())
 }
 
