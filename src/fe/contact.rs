@@ -164,6 +164,7 @@ pub struct VertexContact {
 /// vertices enter the ice between ice nodes are pushed back out of the face they crossed, so
 /// they cannot cut through. Same penalty and depth as the node-to-surface pass, k = f m / dt0^2
 /// with m the face's mass at the projection; frictionless (the node pass carries friction).
+/// Candidate faces come from a spatial hash of the ice surface built for the step.
 pub fn rigid_vertices_on_faces(
     c: &RigidContact,
     body: &RigidBody,
@@ -197,28 +198,13 @@ pub fn rigid_vertices_on_faces(
     if vertices.is_empty() {
         return Vec::new();
     }
-    let boxes: Vec<(Vec3, Vec3)> = faces
-        .iter()
-        .map(|f| {
-            let (mut a, mut b) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-            for &n in &f.nodes {
-                for d in 0..3 {
-                    a[d] = a[d].min(x[n as usize][d] - depth);
-                    b[d] = b[d].max(x[n as usize][d] + depth);
-                }
-            }
-            (a, b)
-        })
-        .collect();
+    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth);
     vertices
         .par_iter()
         .filter_map(|&w| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
-            for (f, (a, b)) in faces.iter().zip(&boxes) {
-                if (0..3).any(|d| w[d] < a[d] || w[d] > b[d]) {
-                    continue;
-                }
-                let q = f.nodes;
+            for f in grid.near(w) {
+                let q = faces[f as usize].nodes;
                 for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
                     if let Some((d, wts, normal)) = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth, VERTEX_EDGE_TOLERANCE) {
                         if best.is_none_or(|b| d < b.0) {

@@ -126,43 +126,58 @@ impl SelfContact {
     }
 
     fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], x: &[Vec3]) {
-        let reach = p.depth + p.margin;
-        let cell = faces.iter().map(|f| face_span(f, x)).fold(0.0, f64::max).max(reach).max(1e-9);
-        let key = |q: Vec3| q.map(|a| (a / cell).floor() as i64);
-        let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
-        for (i, f) in faces.iter().enumerate() {
-            let (lo, hi) = face_box(f, x, reach);
-            let (a, b) = (key(lo), key(hi));
-            for cx in a[0]..=b[0] {
-                for cy in a[1]..=b[1] {
-                    for cz in a[2]..=b[2] {
-                        grid.entry([cx, cy, cz]).or_default().push(i as u32);
-                    }
-                }
-            }
-        }
+        let grid = FaceGrid::new(faces, x, p.depth + p.margin);
         self.candidates = nodes
             .par_iter()
             .filter_map(|&n| {
                 let list: Vec<u32> = grid
-                    .get(&key(x[n as usize]))
-                    .map(|fs| {
-                        fs.iter()
-                            .copied()
-                            .filter(|&f| {
-                                let face = &faces[f as usize];
-                                let (lo, hi) = face_box(face, x, reach);
-                                let q = x[n as usize];
-                                (0..3).all(|d| q[d] >= lo[d] && q[d] <= hi[d]) && !hexes[face.elements[0] as usize].contains(&n)
-                            })
-                            .collect()
-                    })
-                    .unwrap_or_default();
+                    .near(x[n as usize])
+                    .filter(|&f| !hexes[faces[f as usize].elements[0] as usize].contains(&n))
+                    .collect();
                 (!list.is_empty()).then_some((n, list))
             })
             .collect();
         self.built_at = x.to_vec();
         self.valid = true;
+    }
+}
+
+/// Uniform spatial hash of faces, each entered in every cell its box (padded by `reach`)
+/// touches; `near(q)` gives the faces whose padded box contains q, in face order.
+pub(crate) struct FaceGrid {
+    cell: f64,
+    cells: HashMap<[i64; 3], Vec<u32>>,
+    boxes: Vec<(Vec3, Vec3)>,
+}
+
+impl FaceGrid {
+    pub(crate) fn new(faces: &[Face], x: &[Vec3], reach: f64) -> FaceGrid {
+        let cell = faces.iter().map(|f| face_span(f, x)).fold(0.0, f64::max).max(reach).max(1e-9);
+        let boxes: Vec<(Vec3, Vec3)> = faces.iter().map(|f| face_box(f, x, reach)).collect();
+        let mut grid = FaceGrid { cell, cells: HashMap::new(), boxes: Vec::new() };
+        for (i, (lo, hi)) in boxes.iter().enumerate() {
+            let (a, b) = (grid.key(*lo), grid.key(*hi));
+            for cx in a[0]..=b[0] {
+                for cy in a[1]..=b[1] {
+                    for cz in a[2]..=b[2] {
+                        grid.cells.entry([cx, cy, cz]).or_default().push(i as u32);
+                    }
+                }
+            }
+        }
+        grid.boxes = boxes;
+        grid
+    }
+
+    fn key(&self, q: Vec3) -> [i64; 3] {
+        q.map(|a| (a / self.cell).floor() as i64)
+    }
+
+    pub(crate) fn near(&self, q: Vec3) -> impl Iterator<Item = u32> + '_ {
+        self.cells.get(&self.key(q)).into_iter().flatten().copied().filter(move |&f| {
+            let (lo, hi) = self.boxes[f as usize];
+            (0..3).all(|d| q[d] >= lo[d] && q[d] <= hi[d])
+        })
     }
 }
 
