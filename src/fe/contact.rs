@@ -198,7 +198,7 @@ pub fn rigid_vertices_on_faces(
     if vertices.is_empty() {
         return Vec::new();
     }
-    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth);
+    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len());
     vertices
         .par_iter()
         .filter_map(|&w| {

@@ -126,7 +126,7 @@ impl SelfContact {
     }
 
     fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], x: &[Vec3]) {
-        let grid = FaceGrid::new(faces, x, p.depth + p.margin);
+        let grid = FaceGrid::new(faces, x, p.depth + p.margin, nodes.len());
         self.candidates = nodes
             .par_iter()
             .filter_map(|&n| {
@@ -143,18 +143,28 @@ impl SelfContact {
 }
 
 /// Uniform spatial hash of faces, each entered in every cell its box (padded by `reach`)
-/// touches; `near(q)` gives the faces whose padded box contains q, in face order.
+/// touches; `near(q)` gives the faces whose padded box contains q, in face order. For few
+/// queries (`queries` x faces below `BRUTE_FORCE_PAIRS`) the hash is not built and `near` scans
+/// the boxes: building it would cost more than the scan.
 pub(crate) struct FaceGrid {
     cell: f64,
     cells: HashMap<[i64; 3], Vec<u32>>,
     boxes: Vec<(Vec3, Vec3)>,
+    hashed: bool,
 }
 
+const BRUTE_FORCE_PAIRS: usize = 1 << 16;
+
 impl FaceGrid {
-    pub(crate) fn new(faces: &[Face], x: &[Vec3], reach: f64) -> FaceGrid {
+    pub(crate) fn new(faces: &[Face], x: &[Vec3], reach: f64, queries: usize) -> FaceGrid {
         let cell = faces.iter().map(|f| face_span(f, x)).fold(0.0, f64::max).max(reach).max(1e-9);
         let boxes: Vec<(Vec3, Vec3)> = faces.iter().map(|f| face_box(f, x, reach)).collect();
-        let mut grid = FaceGrid { cell, cells: HashMap::new(), boxes: Vec::new() };
+        let hashed = queries.saturating_mul(faces.len()) > BRUTE_FORCE_PAIRS;
+        let mut grid = FaceGrid { cell, cells: HashMap::new(), boxes: Vec::new(), hashed };
+        if !hashed {
+            grid.boxes = boxes;
+            return grid;
+        }
         for (i, (lo, hi)) in boxes.iter().enumerate() {
             let (a, b) = (grid.key(*lo), grid.key(*hi));
             for cx in a[0]..=b[0] {
@@ -173,11 +183,16 @@ impl FaceGrid {
         q.map(|a| (a / self.cell).floor() as i64)
     }
 
-    pub(crate) fn near(&self, q: Vec3) -> impl Iterator<Item = u32> + '_ {
-        self.cells.get(&self.key(q)).into_iter().flatten().copied().filter(move |&f| {
-            let (lo, hi) = self.boxes[f as usize];
+    pub(crate) fn near(&self, q: Vec3) -> Box<dyn Iterator<Item = u32> + '_> {
+        let inside = move |f: &u32| {
+            let (lo, hi) = self.boxes[*f as usize];
             (0..3).all(|d| q[d] >= lo[d] && q[d] <= hi[d])
-        })
+        };
+        if self.hashed {
+            Box::new(self.cells.get(&self.key(q)).into_iter().flatten().copied().filter(inside))
+        } else {
+            Box::new((0..self.boxes.len() as u32).filter(inside))
+        }
     }
 }
 
