@@ -24,18 +24,6 @@ pub struct FeBenchResult {
     pub element_share: f64,
 }
 
-/// Seed 002 Table 3 ice (LS-DYNA *MAT_013 card).
-pub fn seed002_ice() -> ElasticPlasticFailure {
-    ElasticPlasticFailure {
-        bulk: 5.26e9,
-        shear: 2.2e9,
-        yield_stress: 2.12e6,
-        hardening: 0.0,
-        failure_strain: 0.35,
-        cutoff_pressure: -4.0e6,
-    }
-}
-
 /// The benchmark block with about `elements` bricks (a cube of n^3, n = round(cbrt)).
 pub fn block_model(elements: usize) -> Result<Model, MeshError> {
     let n = ((elements as f64).cbrt().round() as usize).max(1);
@@ -51,7 +39,7 @@ pub fn block_model(elements: usize) -> Result<Model, MeshError> {
     Ok(Model {
         gravity: [0.0, 0.0, -9.81],
         velocity_bcs: vec![VelocityBc::fixed("bottom", bottom), top_bc],
-        ..Model::new(mesh, MaterialModel::ElasticPlasticFailure(seed002_ice()), 910.0, kernel)
+        ..Model::new(mesh, MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure::seed_002_ice()), 910.0, kernel)
     })
 }
 

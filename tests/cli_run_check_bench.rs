@@ -108,7 +108,7 @@ fn check_accepts_a_valid_case_and_bench_prints_json() {
 #[test]
 fn interrupted_run_keeps_readable_results() {
     let out = scratch("interrupt");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_shipice"))
+    let child = Command::new(env!("CARGO_BIN_EXE_shipice"))
         .args(["run", "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=100"])
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())

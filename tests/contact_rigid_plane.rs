@@ -114,14 +114,7 @@ fn block_on_incline_decelerates_at_g_sin_minus_mu_cos() {
 fn eroding_contact_keeps_pushing_after_erosion() {
     // A small ice cone (r = h = 0.5 m, 0.05 m bricks, seed 002 ice) under a rigid plate
     // driven down at 10 m/s: the tip crushes and erodes progressively.
-    let ice = MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure {
-        bulk: 5.26e9,
-        shear: 2.2e9,
-        yield_stress: 2.12e6,
-        hardening: 0.0,
-        failure_strain: 0.35,
-        cutoff_pressure: -4.0e6,
-    });
+    let ice = MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure::seed_002_ice());
     let mesh = shipice::fe::mesh::voxel_cone(0.5, 0.5, 0.05, shipice::fe::mesh::VoxelGrid::AxisAligned).unwrap();
     let base = mesh.node_sets["base"].clone();
     let mut model = block_model(ice, [1, 1, 1], [1.0; 3], [0.0; 3], [0.0; 3]);

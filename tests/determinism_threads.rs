@@ -34,14 +34,7 @@ fn model(n: usize) -> Model {
     let punch = mesh.nodes_where(|p| (p[2] - 0.4).abs() < 1e-9 && inside(p[0]) && inside(p[1]));
     Model {
         mesh,
-        material: MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure {
-            bulk: 5.26e9,
-            shear: 2.2e9,
-            yield_stress: 2.12e6,
-            hardening: 0.0,
-            failure_strain: 0.35,
-            cutoff_pressure: -4.0e6,
-        }),
+        material: MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure::seed_002_ice()),
         density: 910.0,
         kernel: KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
         time_step_scale: 0.9,

@@ -79,19 +79,7 @@ fn model(material: MaterialModel, grad: [[f64; 3]; 3], erode: bool) -> Model {
             }
         })
         .collect();
-    Model {
-        mesh,
-        material,
-        density: RHO,
-        kernel: KernelParams { hourglass: HourglassForm::Viscous, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: erode },
-        time_step_scale: 0.9,
-        gravity: [0.0; 3],
-        water: None,
-        velocity_bcs: bcs,
-        loads: vec![],
-        mass_damping: 0.0,
-        initial_velocity: [0.0; 3],
-    }
+    Model { velocity_bcs: bcs, ..Model::new(mesh, material, RHO, KernelParams { hourglass: HourglassForm::Viscous, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: erode }) }
 }
 
 /// Volume of the current brick from the node positions.

@@ -65,19 +65,7 @@ fn model(material: MaterialModel, v0: f64) -> Model {
         VelocityBc { name: "lateral".into(), nodes: all, components: [false, true, true], velocity: [0.0; 3], ramp_time: 0.0 },
         VelocityBc { name: "piston".into(), nodes: driven, components: [true, true, true], velocity: [v0, 0.0, 0.0], ramp_time: 0.0 },
     ];
-    Model {
-        mesh,
-        material,
-        density: RHO,
-        kernel: KernelParams::default(),
-        time_step_scale: 0.9,
-        gravity: [0.0; 3],
-        water: None,
-        velocity_bcs: bcs,
-        loads: vec![],
-        mass_damping: 0.0,
-        initial_velocity: [0.0; 3],
-    }
+    Model { velocity_bcs: bcs, ..Model::new(mesh, material, RHO, KernelParams::default()) }
 }
 
 /// Records, for each station x_s, the (interpolated) time at which the x-velocity of the nodes

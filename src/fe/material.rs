@@ -112,6 +112,21 @@ pub struct ElasticPlasticFailure {
     pub cutoff_pressure: f64,
 }
 
+impl ElasticPlasticFailure {
+    /// The ice of seed 002 Table 3 (LS-DYNA *MAT_013 card): G 2.2 GPa, K 5.26 GPa,
+    /// SIGY 2.12 MPa, ETAN 0, EPF 0.35, PRF -4 MPa.
+    pub fn seed_002_ice() -> Self {
+        ElasticPlasticFailure {
+            bulk: 5.26e9,
+            shear: 2.2e9,
+            yield_stress: 2.12e6,
+            hardening: 0.0,
+            failure_strain: 0.35,
+            cutoff_pressure: -4.0e6,
+        }
+    }
+}
+
 impl Material for ElasticPlasticFailure {
     #[inline]
     fn update(&self, mp: &mut MaterialPoint, de: &Sym, vol_ratio: f64) -> bool {
