@@ -1,6 +1,7 @@
 //! shipice: ship-ice interaction by explicit finite elements and semi-empirical models.
 //!
-//! Rooms: `case` (case files), `fe` (explicit FE mode), `io` (results files), `bench`
+//! Rooms: `case` (case files), `fe` (explicit FE mode), `reduced` (semi-empirical
+//! crushing-bending cycle model), `hull`, `empirical`, `io` (results files), `bench`
 //! (throughput harness).
 pub mod bench;
 pub mod case;
@@ -8,3 +9,4 @@ pub mod empirical;
 pub mod fe;
 pub mod hull;
 pub mod io;
+pub mod reduced;

@@ -117,13 +117,35 @@ fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, overrides: Vec<String>,
             .unwrap_or_else(|| "default".into());
         PathBuf::from("out").join(stem)
     });
-    if loaded.case.mode == Mode::Reduced {
-        return fail(&"mode = \"reduced\" is not available in this version (issue 3); use mode = \"fe\"");
-    }
     shipice::fe::run::install_interrupt_handler();
     println!("shipice {}: {} -> {}", env!("CARGO_PKG_VERSION"), loaded.source_name, out.display());
     println!("  {}", loaded.case.title);
-    match shipice::fe::run::run(&loaded, &out, !quiet) {
+    let result = match loaded.case.mode {
+        Mode::Fe => shipice::fe::run::run(&loaded, &out, !quiet),
+        Mode::Reduced => shipice::reduced::run::run(&loaded, &out, !quiet),
+    };
+    match result {
+        Ok(s) if loaded.case.mode == Mode::Reduced => {
+            let kn = |k: &str| s[k].as_f64().map(|v| format!("{:.0} kN", v / 1e3)).unwrap_or_else(|| "n/a (no steady window)".into());
+            println!(
+                "  completed: {} steps, {:.1} s simulated in {:.2} s wall, {} pieces broken",
+                s["steps"], s["simulated_time_s"].as_f64().unwrap_or(0.0), s["wall_time_s"].as_f64().unwrap_or(0.0), s["broken_pieces"]
+            );
+            println!(
+                "  ice resistance mean {} (breaking {}, submersion {}), std {}, max {}",
+                kn("ice_resistance_mean_N"), kn("breaking_resistance_mean_N"), kn("submersion_resistance_mean_N"), kn("ice_resistance_std_N"), kn("ice_resistance_max_N")
+            );
+            if let Some(v) = s["attained_speed_m_s"].as_f64() {
+                println!("  attained speed {v:.3} m/s");
+            }
+            let e = &s["empirical"];
+            println!(
+                "  beside it: Lindqvist (1989) {:.0} kN, Riska et al. (1997) {:.0} kN at the same particulars",
+                e["lindqvist_total_N"].as_f64().unwrap_or(f64::NAN) / 1e3, e["riska_N"].as_f64().unwrap_or(f64::NAN) / 1e3
+            );
+            println!("  results: {0}/results.h5, {0}/summary.json", out.display());
+            ExitCode::SUCCESS
+        }
         Ok(s) => {
             println!(
                 "  completed: {} steps, {:.4} s simulated in {:.2} s wall, {} of {} elements eroded, energy error {:.3} %",

@@ -20,6 +20,7 @@ pub struct Case {
     pub water: Water,
     pub run: Run,
     pub fe: Fe,
+    pub reduced: Reduced,
 }
 
 /// Which model runs the case.
@@ -71,20 +72,62 @@ impl Default for Ice {
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Ship {
-    /// Ship speed, m/s (test 301 towing speed: 0.2).
+    /// Ship speed, m/s (test 301 towing speed: 0.2): the tow speed, or the initial speed of a
+    /// self-propelled ship.
     pub speed: f64,
+    /// Parametric hull (`hull::parametric`), used when `hull_file` is not given.
+    pub hull: HullName,
     /// Hull surface mesh (STL or OBJ), relative to the case file's directory.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hull_file: Option<PathBuf>,
+    /// z of the waterline in hull-mesh axes, m; 0 = the parametric hull's design draught
+    /// (required with `hull_file`).
+    pub draught: f64,
+    /// Height of the centre of gravity above the keel, m; 0 = the metacentre less 0.1 B
+    /// (GM_T = 0.1 B).
+    pub vertical_centre_of_gravity: f64,
+    pub propulsion: Propulsion,
+    /// Bollard pull T_B, N (net-thrust propulsion).
+    pub bollard_pull: f64,
+    /// Open-water speed at the same power v_ow, m/s (net-thrust propulsion).
+    pub open_water_speed: f64,
 }
 
 impl Default for Ship {
     fn default() -> Self {
         Self {
             speed: 0.2,
+            hull: HullName::default(),
             hull_file: None,
+            draught: 0.0,
+            vertical_centre_of_gravity: 0.0,
+            propulsion: Propulsion::default(),
+            bollard_pull: 0.0,
+            open_water_speed: 0.0,
         }
     }
+}
+
+/// The parametric hulls of `hull::parametric`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum HullName {
+    /// MT Uikku, 150 x 21 x 9.5 m (seed 002 Table 1).
+    #[default]
+    Uikku,
+    /// Tor Viking II, 75.2 x 18 x 6.5 m (models.md 1; partly assumed).
+    TorVikingIi,
+}
+
+/// How the ship is driven.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Propulsion {
+    /// Towed at `ship.speed` (the Aalto tests): surge is prescribed.
+    #[default]
+    Towed,
+    /// Self-propelled by the Juva-Riska net thrust from `bollard_pull` and `open_water_speed`.
+    NetThrust,
 }
 
 /// Pre-broken channel.
@@ -420,4 +463,114 @@ impl Case {
     pub fn ice_density_fe(&self) -> f64 {
         self.fe.material.density.unwrap_or(self.ice.density)
     }
+}
+
+/// Controls and calibrated constants of the reduced (semi-empirical) mode; see
+/// docs/reduced-model.md for the model, the calibration and the sources.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Reduced {
+    /// Time step, s; 0 = the time the ship needs for 0.02 m (within 0.005 .. 0.1 s).
+    pub time_step: f64,
+    /// Node spacing of the ice edge and of the crack arcs, m.
+    pub edge_spacing: f64,
+    /// Node spacing of the hull waterline, m.
+    pub hull_spacing: f64,
+    /// Width of the ice sheet across the track, m; 0 = 4 B.
+    pub sheet_width: f64,
+    /// Distance from the stem to the ice edge at t = 0, m.
+    pub start_gap: f64,
+    /// Degrees of freedom free to move (surge only when self-propelled).
+    pub free_dofs: Vec<Dof>,
+    /// Damping ratio of heave, roll and pitch, -.
+    pub damping_ratio: f64,
+    pub bending: Bending,
+    pub crushing: Crushing,
+    /// Exponent of the pressure-area law p = sigma_c (A / A_ref)^ex, -.
+    pub pressure_area_exponent: f64,
+    /// Reference area A_ref of the pressure-area law, m^2.
+    pub pressure_area_reference: f64,
+    /// Bending-failure coefficient Cf of Pf = Cf (theta/pi)^2 sigma_f h^2, -.
+    pub cf: f64,
+    /// Breaking-radius coefficient Cl of R = Cl lc (1 + Cv vn), -.
+    pub cl: f64,
+    /// Speed coefficient Cv of the breaking radius, s/m.
+    pub cv: f64,
+    /// Add the Lindqvist (1989) submersion resistance of the broken pieces.
+    pub clearing: bool,
+    /// Relative change of the contact force that ends the per-step iteration, -.
+    pub iteration_tolerance: f64,
+    /// Most iterations per step.
+    pub max_iterations: usize,
+    /// Distance the stem travels into the ice before the steady window opens, m; 0 = L / 2.
+    pub steady_after: f64,
+    /// Run until the stem has travelled this far into the ice, m, instead of to run.end_time;
+    /// 0 = to run.end_time. Bounded by 10 times the time at the initial speed.
+    pub distance: f64,
+}
+
+impl Default for Reduced {
+    fn default() -> Self {
+        Self {
+            time_step: 0.0,
+            edge_spacing: 0.25,
+            hull_spacing: 0.25,
+            sheet_width: 0.0,
+            start_gap: 0.5,
+            free_dofs: vec![Dof::Heave, Dof::Pitch],
+            damping_ratio: 0.1,
+            bending: Bending::default(),
+            crushing: Crushing::default(),
+            pressure_area_exponent: -0.3,
+            pressure_area_reference: 1.0,
+            cf: REDUCED_CF,
+            cl: REDUCED_CL,
+            cv: REDUCED_CV,
+            clearing: true,
+            iteration_tolerance: 1e-3,
+            max_iterations: 20,
+            steady_after: 0.0,
+            distance: 0.0,
+        }
+    }
+}
+
+/// Calibrated constants of the reduced mode, set once for every case and ship
+/// (docs/reduced-model.md, "Calibration").
+pub const REDUCED_CF: f64 = 3.0;
+pub const REDUCED_CL: f64 = 1.0 / 6.0;
+pub const REDUCED_CV: f64 = -0.1;
+
+/// A rigid-body degree of freedom.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Dof {
+    Surge,
+    Sway,
+    Heave,
+    Roll,
+    Pitch,
+    Yaw,
+}
+
+/// Bending-failure criterion of the reduced mode.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Bending {
+    /// Kashtelyan wedge load, radius Cl lc (1 + Cv vn) (seed 000).
+    #[default]
+    Static,
+    /// Load and radius from the rate-dependent beam on a foundation (seed 003, after Varsta).
+    Dynamic,
+}
+
+/// Crushing pressure of the reduced mode.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Crushing {
+    /// p = ice.crushing_strength (seed 000).
+    #[default]
+    Constant,
+    /// p = ice.crushing_strength (A / A_ref)^ex (Tan 2013).
+    PressureArea,
 }

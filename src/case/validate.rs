@@ -3,7 +3,7 @@
 
 use super::error::CaseError;
 use super::origins::Origins;
-use super::schema::{Case, Fe, Scenario, Ship};
+use super::schema::{Case, Dof, Fe, Propulsion, Reduced, Scenario, Ship};
 use std::path::Path;
 use Hi::{Le, Lt};
 use Lo::{Ge, Gt};
@@ -18,6 +18,7 @@ pub(crate) fn validate(case: &Case, base_dir: &Path, origins: &Origins) -> Resul
         c.pascals(key, value, max, scale)?;
     }
     hull_file(&c, &case.ship, base_dir)?;
+    ship_consistent(&c, case)?;
     if case.fe.scenario == Scenario::PlateBending {
         plate_fits(&c, &case.fe)?;
     }
@@ -154,7 +155,12 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("fe.contact.penalty_factor", fe.contact.penalty_factor, Gt(0.0), Le(1.0), ""),
         ("fe.contact.decay", fe.contact.decay, Ge(0.0), Hi::Any, "s/m"),
         ("fe.contact.self_friction", fe.contact.self_friction, Ge(0.0), Le(1.0), ""),
+        ("ship.draught", ship.draught, Ge(0.0), Le(50.0), "m"),
+        ("ship.vertical_centre_of_gravity", ship.vertical_centre_of_gravity, Ge(0.0), Le(100.0), "m"),
+        ("ship.bollard_pull", ship.bollard_pull, Ge(0.0), Le(1e8), "N"),
+        ("ship.open_water_speed", ship.open_water_speed, Ge(0.0), Le(30.0), "m/s"),
     ];
+    list.extend(reduced_ranges(&case.reduced));
     for (key, mu) in [("fe.contact.static_friction", fe.contact.static_friction), ("fe.contact.dynamic_friction", fe.contact.dynamic_friction)] {
         if let Some(mu) = mu {
             list.push((key, mu, Ge(0.0), Le(1.0), ""));
@@ -164,6 +170,53 @@ fn ranges(case: &Case) -> Vec<Range> {
         list.push(("fe.material.density", density, Gt(0.0), Le(1e5), "kg/m^3"));
     }
     list
+}
+
+fn reduced_ranges(r: &Reduced) -> Vec<Range> {
+    vec![
+        ("reduced.time_step", r.time_step, Ge(0.0), Le(1.0), "s"),
+        ("reduced.edge_spacing", r.edge_spacing, Ge(0.01), Le(5.0), "m"),
+        ("reduced.hull_spacing", r.hull_spacing, Ge(0.01), Le(5.0), "m"),
+        ("reduced.sheet_width", r.sheet_width, Ge(0.0), Le(1e4), "m"),
+        ("reduced.start_gap", r.start_gap, Ge(0.0), Le(1e3), "m"),
+        ("reduced.damping_ratio", r.damping_ratio, Ge(0.0), Le(2.0), ""),
+        ("reduced.pressure_area_exponent", r.pressure_area_exponent, Ge(-1.0), Le(0.0), ""),
+        ("reduced.pressure_area_reference", r.pressure_area_reference, Gt(0.0), Le(1e4), "m^2"),
+        ("reduced.cf", r.cf, Gt(0.0), Le(100.0), ""),
+        ("reduced.cl", r.cl, Gt(0.0), Le(10.0), ""),
+        ("reduced.cv", r.cv, Ge(-10.0), Le(10.0), "s/m"),
+        ("reduced.iteration_tolerance", r.iteration_tolerance, Gt(0.0), Le(1.0), ""),
+        ("reduced.max_iterations", r.max_iterations as f64, Ge(1.0), Le(1000.0), ""),
+        ("reduced.steady_after", r.steady_after, Ge(0.0), Hi::Any, "m"),
+        ("reduced.distance", r.distance, Ge(0.0), Le(1e5), "m"),
+    ]
+}
+
+/// Cross-key checks of the ship: a towed ship's surge is prescribed; a self-propelled one
+/// needs its thrust curve; an imported hull needs its draught.
+fn ship_consistent(c: &Checker, case: &Case) -> Result<(), CaseError> {
+    let (ship, r) = (&case.ship, &case.reduced);
+    let surge_free = r.free_dofs.contains(&Dof::Surge);
+    match ship.propulsion {
+        Propulsion::Towed if surge_free => {
+            let message = "reduced.free_dofs contains \"surge\", but ship.propulsion = \"towed\" prescribes it (use ship.propulsion = \"net_thrust\")".to_string();
+            return Err(c.cross_error("reduced.free_dofs", "ship.propulsion", message));
+        }
+        Propulsion::NetThrust => {
+            for (key, value) in [("ship.bollard_pull", ship.bollard_pull), ("ship.open_water_speed", ship.open_water_speed)] {
+                if value <= 0.0 {
+                    let message = format!("{key} = {}: must be > 0 with ship.propulsion = \"net_thrust\"", num(value));
+                    return Err(c.cross_error(key, "ship.propulsion", message));
+                }
+            }
+        }
+        Propulsion::Towed => {}
+    }
+    if ship.hull_file.is_some() && ship.draught <= 0.0 {
+        let message = "ship.draught must be given (> 0, the waterline's z in the mesh's axes) with ship.hull_file".to_string();
+        return Err(c.cross_error("ship.draught", "ship.hull_file", message));
+    }
+    Ok(())
 }
 
 /// Strengths and moduli in Pa: (dotted key, value, upper bound, unit-mistake scale).

@@ -23,6 +23,11 @@ pub fn install_interrupt_handler() {
     let _ = ctrlc::set_handler(|| STOP_REQUESTED.store(true, Ordering::SeqCst));
 }
 
+/// True once Ctrl-C / SIGTERM has been received (the reduced mode's driver polls it too).
+pub fn stop_requested() -> bool {
+    STOP_REQUESTED.load(Ordering::SeqCst)
+}
+
 #[derive(Debug)]
 pub enum RunError {
     Setup(String),

@@ -1,0 +1,122 @@
+//! Bending failure of the ice wedge and the size of the broken piece (models.md 2 steps 6-8).
+//!
+//! Static (seed 000 eq. 2.7, Kashtelyan after Kerr 1975): the wedge of opening angle theta
+//! breaks when the vertical load on it reaches
+//!   Pf = Cf (theta / pi)^2 sigma_f h^2,
+//! and the crack is a circular arc of radius (Wang 2001; seed 000 2.4)
+//!   R = Cl lc (1 + Cv vn_rel),  lc = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4),
+//! vn_rel the normal relative velocity at the contact. The factor (1 + Cv vn_rel) is kept
+//! >= 0.2 so that a fast contact cannot give a zero or negative radius.
+//! Dynamic (Tan et al. 2014, seed 003, after Varsta 1983): the same wedge, with the failure load
+//! and the crack distance scaled by the edge-loaded dynamic beam of `beam` at the contact's
+//! rate number Pi = w_dot sqrt(m / k) / w_f (see there):
+//!   Pf_dyn = Pf * load_ratio(Pi),  R_dyn = Cl lc * distance_ratio(Pi),
+//! where the ice edge is pushed down at w_dot = vn_rel cos(phi), the vertical part of the hull
+//! surface's normal velocity. The dynamic radius replaces the empirical Cv term.
+
+use super::beam;
+
+/// Calibrated constants of the cycle model (docs/reduced-model.md gives their calibration).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BendingConstants {
+    pub cf: f64,
+    pub cl: f64,
+    pub cv: f64,
+}
+
+/// Which failure criterion is used.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Criterion {
+    Static,
+    Dynamic,
+}
+
+/// The ice sheet's bending properties.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BendingIce {
+    pub thickness: f64,
+    pub flexural_strength: f64,
+    pub elastic_modulus: f64,
+    pub poisson_ratio: f64,
+    pub density: f64,
+    pub water_density: f64,
+    pub gravity: f64,
+}
+
+impl BendingIce {
+    /// Characteristic length lc, m.
+    pub fn characteristic_length(&self) -> f64 {
+        crate::empirical::characteristic_length(self.elastic_modulus, self.poisson_ratio, self.thickness, self.water_density, self.gravity)
+    }
+
+    /// Rate number Pi of an edge pushed down at w_dot (`beam` module header).
+    pub fn rate_number(&self, w_dot: f64) -> f64 {
+        let lc = self.characteristic_length();
+        let e_plate = self.elastic_modulus / (1.0 - self.poisson_ratio * self.poisson_ratio);
+        let kappa_f = 2.0 * self.flexural_strength / (e_plate * self.thickness);
+        let w_f = kappa_f * lc * lc / beam::STATIC_CURVATURE;
+        let k = self.water_density * self.gravity;
+        let m = self.density * self.thickness + self.water_density * lc;
+        w_dot.abs() * (m / k).sqrt() / w_f
+    }
+}
+
+/// Static failure load Pf = Cf (theta/pi)^2 sigma_f h^2 (seed 000 eq. 2.7), N.
+pub fn static_failure_load(cf: f64, opening_angle: f64, flexural_strength: f64, thickness: f64) -> f64 {
+    cf * (opening_angle / std::f64::consts::PI).powi(2) * flexural_strength * thickness * thickness
+}
+
+/// Breaking radius R = Cl lc (1 + Cv vn), the factor kept >= 0.2 (module header), m.
+pub fn breaking_radius(cl: f64, cv: f64, characteristic_length: f64, normal_speed: f64) -> f64 {
+    cl * characteristic_length * (1.0 + cv * normal_speed.abs()).max(0.2)
+}
+
+/// Crack radius for a contact at normal relative speed `normal_speed` through a surface of
+/// flare `flare` (module header), m, with the rate number it was found at.
+pub fn crack_radius(criterion: Criterion, k: &BendingConstants, ice: &BendingIce, normal_speed: f64, flare: f64) -> (f64, f64) {
+    let lc = ice.characteristic_length();
+    match criterion {
+        Criterion::Static => (breaking_radius(k.cl, k.cv, lc, normal_speed), 0.0),
+        Criterion::Dynamic => {
+            let rate = ice.rate_number(normal_speed * flare.cos());
+            (k.cl * lc * beam::ratios(rate).1, rate)
+        }
+    }
+}
+
+/// Failure load of a wedge of `opening_angle` at rate number `rate` (0 for static), N. The
+/// angle is capped at pi: Kashtelyan's wedges end at the straight edge of a half plane, and a
+/// concave bay (theta > pi) is taken as a straight edge.
+pub fn failure_load(criterion: Criterion, k: &BendingConstants, ice: &BendingIce, opening_angle: f64, rate: f64) -> f64 {
+    let theta = opening_angle.min(std::f64::consts::PI);
+    let pf = static_failure_load(k.cf, theta, ice.flexural_strength, ice.thickness);
+    match criterion {
+        Criterion::Static => pf,
+        Criterion::Dynamic => pf * beam::ratios(rate).0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn kashtelyan_load_on_a_straight_edge_and_a_90_deg_wedge() {
+        // theta = pi: Pf = Cf sigma_f h^2; theta = pi/2: a quarter of it.
+        let pf = static_failure_load(3.0, PI, 540e3, 1.04);
+        assert!((pf - 3.0 * 540e3 * 1.04 * 1.04).abs() < 1e-6);
+        assert!((static_failure_load(3.0, PI / 2.0, 540e3, 1.04) - 0.25 * pf).abs() < 1e-6);
+    }
+
+    #[test]
+    fn breaking_radius_of_test_301_ice() {
+        // E = 1.474 GPa, h = 1.04, nu = 0.3, rho_w 1025, g 9.81: lc = 11.08 m by hand.
+        let ice = BendingIce { thickness: 1.04, flexural_strength: 540e3, elastic_modulus: 1.474e9, poisson_ratio: 0.3, density: 910.0, water_density: 1025.0, gravity: 9.81 };
+        let lc = ice.characteristic_length();
+        assert!((lc - 11.08).abs() < 0.01, "lc = {lc}");
+        let r = breaking_radius(1.0 / 6.0, -0.1, lc, 1.0);
+        assert!((r - lc / 6.0 * 0.9).abs() < 1e-12);
+        assert!((breaking_radius(1.0, -1.0, 10.0, 5.0) - 2.0).abs() < 1e-12);
+    }
+}
