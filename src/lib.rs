@@ -1,10 +1,11 @@
 //! shipice: ship-ice interaction by explicit finite elements and semi-empirical models.
 //!
-//! Rooms: `case` (case files), `fe` (explicit FE mode), `io` (results files), `bench`
-//! (throughput harness).
+//! Rooms: `case` (case files), `fe` (explicit FE mode), `io` (results files), `sweep`
+//! (parameter studies), `bench` (throughput harness).
 pub mod bench;
 pub mod case;
 pub mod empirical;
 pub mod fe;
 pub mod hull;
 pub mod io;
+pub mod sweep;

@@ -1,4 +1,4 @@
-//! The `shipice` command line: run a case, check a case, benchmark the FE step.
+//! The `shipice` command line: run a case, check a case, sweep case keys, benchmark the FE step.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -35,6 +35,8 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
     },
+    /// Run a parameter sweep over case keys, or write it as a Slurm job array (docs/sweep.md).
+    Sweep(shipice::sweep::SweepArgs),
     /// Time the solver.
     Bench {
         #[command(subcommand)]
@@ -73,6 +75,7 @@ fn main() -> ExitCode {
             }
             Err(e) => fail(&e),
         },
+        Command::Sweep(args) => shipice::sweep::main(&args),
         Command::Bench { what: BenchWhat::Fe { elements, steps, threads, json } } => {
             match shipice::bench::run_fe(elements, steps, threads) {
                 Ok(r) if json => {
