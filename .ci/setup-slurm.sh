@@ -47,6 +47,11 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU_Memory
 SchedulerType=sched/backfill
+# Quick turnaround for short test jobs: a throttled array's next task starts within a second
+# (not at the next 30 s backfill pass), and with MinJobAge this small, sbatch --wait polls
+# every 2 s instead of backing off to 32 s.
+SchedulerParameters=bf_interval=1,sched_interval=1
+MinJobAge=4
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 MpiDefault=none
@@ -67,7 +72,7 @@ stop() {
   if running "$1"; then
     local pid; pid=$(cat "/run/$1.pid")
     kill "$pid"
-    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
   fi
 }
 if [ "$changed" = 1 ]; then stop slurmd; stop slurmctld; fi

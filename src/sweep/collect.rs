@@ -64,6 +64,7 @@ pub fn collect(out: &Path, spec: &Spec, cases: &[Case]) -> Result<Table, SweepEr
 
 impl Table {
     fn write(&self, out: &Path, spec: &Spec) -> Result<(), SweepError> {
+        std::fs::create_dir_all(out).map_err(|e| SweepError(format!("{}: {e}", out.display())))?;
         let mut csv = csv_line(self.columns.iter().cloned());
         for row in &self.rows {
             csv += &csv_line(row.iter().map(cell));

@@ -32,6 +32,11 @@ const MAX_NAME: usize = 120;
 
 /// The cases of `spec`, every one loaded and checked as a case.
 pub fn cases(spec: &Spec) -> Result<Vec<Case>, SweepError> {
+    if let Some((base, line)) = &spec.base {
+        if let Err(e) = std::fs::metadata(base) {
+            return Err(SweepError(format!("{}:{line}: base = {}: cannot read the base case: {e}", spec.source_name, base.display())));
+        }
+    }
     let combos = combinations(spec);
     let width = combos.len().saturating_sub(1).to_string().len().max(3);
     combos
@@ -53,7 +58,7 @@ pub fn cases(spec: &Spec) -> Result<Vec<Case>, SweepError> {
             }
             let body = toml::to_string(&typed).map_err(|e| SweepError(format!("{}: cannot write case {index}: {e}", spec.source_name)))?;
             let label = label(&varied);
-            let header = format!("# shipice sweep {}, case {index}: {}\n", spec.source_name, if label.is_empty() { "(no varied keys)" } else { &label });
+            let header = format!("# shipice sweep {}, case {index}: {label}\n", spec.source_name);
             Ok(Case { index, name: dir_name(index, width, &varied), varied, toml: header + &body, threads: typed.run.threads })
         })
         .collect()
@@ -81,12 +86,15 @@ fn case_error(spec: &Spec, sets: &[(String, Option<usize>)], index: usize, varie
     };
     match line {
         Some(line) => SweepError(format!("{}:{line}: {}", spec.source_name, e.message)),
-        None => SweepError(format!("{}: case {index} ({}): {e}", spec.source_name, label(varied))),
+        None => SweepError(format!("{e} (base case of {}, case {index}: {})", spec.source_name, label(varied))),
     }
 }
 
-/// `key=value key=value` of a case's varied keys (strings without quotes).
+/// `key=value key=value` of a case's varied keys (strings without quotes), for messages.
 pub fn label(varied: &[(String, Value)]) -> String {
+    if varied.is_empty() {
+        return "no varied keys".into();
+    }
     varied.iter().map(|(k, v)| format!("{k}={}", plain(v))).collect::<Vec<_>>().join(" ")
 }
 
