@@ -8,7 +8,11 @@
 //! - a case that fails (watchdog, exit 3) is reported, the others still run, the sweep exits
 //!   non-zero and the table says "failed"; `--collect` on an empty OUT lists cases as "missing";
 //! - bad sweep files (unknown sweep key, empty range, empty list, a key that is not a case key,
-//!   a bad case value, zip lists of unequal length) exit non-zero naming file, line and key.
+//!   a bad case value, zip lists of unequal length, a missing base) exit non-zero naming file,
+//!   line and key, and write nothing;
+//! - `--slurm` writes the job-array script (array, %jobs, resources, binary) and runs nothing;
+//! - Ctrl-C to the sweep's process group stops it with exit 130 (running case "interrupted",
+//!   later cases not started), and the same command then runs only the unfinished cases.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -100,7 +104,7 @@ fn failed_case_is_reported_and_others_run() {
     let out = dir.join("out");
     let o = shipice(&["sweep", sweep.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert!(!o.status.success(), "{}", text(&o));
-    assert!(text(&o).contains("FAILED (exit status 3") && text(&o).contains("1 ran, 0 skipped, 1 failed"), "{}", text(&o));
+    assert!(text(&o).contains("FAILED (exit status 3") && text(&o).contains("1 ran, 0 skipped, 1 failed or interrupted"), "{}", text(&o));
     let (header, rows) = table(&out);
     let status = column(&header, "status");
     assert_eq!((rows[0][status].as_str(), rows[1][status].as_str()), ("failed", "completed"));
@@ -135,4 +139,63 @@ fn bad_sweep_files_name_file_line_and_key() {
         assert!(!msg.contains("panicked"), "{msg}");
     }
     assert!(!dir.join("out").exists(), "a bad sweep file must not create OUT");
+}
+
+#[test]
+fn slurm_script_without_running() {
+    let dir = scratch("script");
+    let sweep = dir.join("plates.toml");
+    std::fs::write(&sweep, format!("{SWEEP}[slurm]\npartition = \"long\"\nmem = \"1G\"\n")).unwrap();
+    let out = dir.join("out");
+    let o = shipice(&["sweep", sweep.to_str().unwrap(), "--out", out.to_str().unwrap(), "--slurm", "--jobs", "3", "--partition", "debug"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(text(&o).contains("submit:  sbatch ") && text(&o).contains("--collect"), "{}", text(&o));
+    let script = std::fs::read_to_string(out.join("sweep.sbatch")).unwrap();
+    for line in ["#SBATCH --array=0-3%3", "#SBATCH --partition=debug", "#SBATCH --mem=1G", "SLURM_ARRAY_TASK_ID", env!("CARGO_BIN_EXE_shipice")] {
+        assert!(script.contains(line), "no {line:?} in\n{script}");
+    }
+    let listed = std::fs::read_to_string(out.join("cases.txt")).unwrap();
+    assert_eq!(listed.lines().count(), 4);
+    assert!(listed.lines().all(|d| out.join(d).join("case.toml").is_file() && !out.join(d).join("summary.json").exists()));
+}
+
+#[test]
+fn interrupted_sweep_resumes() {
+    use std::os::unix::process::CommandExt;
+    let dir = scratch("interrupt");
+    let sweep = dir.join("s.toml");
+    std::fs::write(&sweep, "[vary]\n\"run.end_time\" = [0.02, 0.3, 0.02]\n").unwrap();
+    let out = dir.join("out");
+    let args = ["sweep", sweep.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "1"];
+    // Case 1 is long enough to be interrupted. Its own process group, so that Ctrl-C (SIGINT to
+    // the group) reaches the sweep and its case.
+    let child = Command::new(env!("CARGO_BIN_EXE_shipice")).args(args).process_group(0).stdout(std::process::Stdio::piped()).spawn().unwrap();
+    let t0 = std::time::Instant::now();
+    let done = |i: usize| {
+        std::fs::read_dir(&out).ok().into_iter().flatten().flatten().any(|e| {
+            e.file_name().to_string_lossy().starts_with(&format!("case_00{i}")) && e.path().join("summary.json").is_file()
+        })
+    };
+    let running = |i: usize| {
+        std::fs::read_dir(&out).ok().into_iter().flatten().flatten().any(|e| {
+            e.file_name().to_string_lossy().starts_with(&format!("case_00{i}")) && e.path().join("results.h5").is_file()
+        })
+    };
+    while !(done(0) && running(1)) && t0.elapsed().as_secs() < 30 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let kill = Command::new("kill").args(["-INT", "--", &format!("-{}", child.id())]).status().unwrap();
+    assert!(kill.success());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{}", text(&o));
+    assert!(text(&o).contains("interrupted"), "{}", text(&o));
+    let (header, rows) = table(&out);
+    let status = column(&header, "status");
+    let states: Vec<&str> = rows.iter().map(|r| r[status].as_str()).collect();
+    assert_eq!(states, ["completed", "interrupted", "missing"], "{}", text(&o));
+
+    let o = shipice(&args);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(text(&o).contains("1 already completed (skipped), running 2"), "{}", text(&o));
+    assert!(table(&out).1.iter().all(|r| r[status] == "completed"));
 }

@@ -56,6 +56,7 @@ pub fn run(out: &Path, cases: &[Case], jobs: usize) -> Result<Outcome, SweepErro
                 }
                 let status = match result {
                     Ok(()) => "completed".to_string(),
+                    Err(why) if why == "interrupted" => why,
                     Err(why) => format!("FAILED ({why}; see {})", expand::dir(out, c).join(LOG).display()),
                 };
                 println!("[{}/{}] {} {status} in {:.1} s", d.ran + d.failed, todo.len(), c.name, t0.elapsed().as_secs_f64());
@@ -65,7 +66,7 @@ pub fn run(out: &Path, cases: &[Case], jobs: usize) -> Result<Outcome, SweepErro
     let mut outcome = done.into_inner().unwrap_or_else(|p| p.into_inner());
     outcome.interrupted = stop.load(Ordering::SeqCst);
     println!(
-        "sweep: {} ran, {} skipped, {} failed{}",
+        "sweep: {} ran, {} skipped, {} failed or interrupted{}",
         outcome.ran,
         outcome.skipped,
         outcome.failed,
@@ -94,6 +95,7 @@ fn run_case(exe: &Path, dir: &Path) -> Result<(), String> {
         match status.code() {
             Some(0) if super::is_complete(dir) => Ok(()),
             Some(0) => Err("exit status 0 but summary.json does not say completed".to_string()),
+            Some(130) => Err("interrupted".to_string()),
             Some(code) => Err(format!("exit status {code}")),
             None => Err("killed by a signal".to_string()),
         }
