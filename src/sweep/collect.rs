@@ -1,7 +1,8 @@
 //! Collect: one row per case with its index, directory, status, error, varied keys and every
 //! numeric or boolean scalar of its summary.json (nested tables flattened with dots, arrays
 //! left out), written to OUT/sweep.csv and OUT/sweep.json. A case without summary.json is
-//! "failed" when the runner left failed.txt, else "missing".
+//! "failed" when the runner left failed.txt, else "missing"; so is a case whose directory holds
+//! another case.toml (the sweep file changed and was not run again).
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -30,15 +31,17 @@ pub fn collect(out: &Path, spec: &Spec, cases: &[Case]) -> Result<Table, SweepEr
     for c in cases {
         let mut flat = Map::new();
         let dir = expand::dir(out, c);
-        let (status, error) = match super::read_summary(&dir) {
+        // A case directory left by a different sweep (another case.toml) does not count.
+        let current = std::fs::read_to_string(dir.join("case.toml")).is_ok_and(|t| t == c.toml);
+        let (status, error) = match super::read_summary(&dir).filter(|_| current) {
             Some(s) => {
                 flatten(&s, "", &mut flat);
                 let status = s["status"].as_str().unwrap_or("unknown").to_string();
                 (status, s["error"].clone())
             }
             None => match std::fs::read_to_string(dir.join(FAILED)) {
-                Ok(why) => ("failed".to_string(), Value::String(why.trim().to_string())),
-                Err(_) => ("missing".to_string(), Value::Null),
+                Ok(why) if current => ("failed".to_string(), Value::String(why.trim().to_string())),
+                _ => ("missing".to_string(), Value::Null),
             },
         };
         names.extend(flat.keys().filter(|k| !keys.contains(k) && !FIXED.contains(&k.as_str())).cloned());

@@ -58,7 +58,8 @@ pub fn cases(spec: &Spec) -> Result<Vec<Case>, SweepError> {
             }
             let body = toml::to_string(&typed).map_err(|e| SweepError(format!("{}: cannot write case {index}: {e}", spec.source_name)))?;
             let label = label(&varied);
-            let header = format!("# shipice sweep {}, case {index}: {label}\n", spec.source_name);
+            // No path in the header: the same sweep run from another directory must resume.
+            let header = format!("# shipice sweep case {index}: {label}\n");
             Ok(Case { index, name: dir_name(index, width, &varied), varied, toml: header + &body, threads: typed.run.threads })
         })
         .collect()

@@ -110,9 +110,12 @@ pub fn parse(text: &str, source_name: &str, dir: &Path) -> Result<Spec, SweepErr
     }
     set.sort_by_key(|e| e.line);
     vary.sort_by_key(|a| a.line);
-    for a in &vary {
-        if let Some(e) = set.iter().find(|e| e.key == a.key) {
-            return Err(p.err(a.line, format!("`{}` is in [vary] and in [set] (line {})", a.key, e.line)));
+    // The same key quoted ("ship.speed") and nested ([vary.ship] speed), or in [set] and in
+    // [vary], is not a TOML error.
+    let all: Vec<(&str, usize)> = set.iter().map(|e| (e.key.as_str(), e.line)).chain(vary.iter().map(|a| (a.key.as_str(), a.line))).collect();
+    for (i, (key, line)) in all.iter().enumerate() {
+        if let Some((_, first)) = all[..i].iter().find(|(k, _)| k == key) {
+            return Err(p.err(*line, format!("`{key}` is given twice (also at line {first})")));
         }
     }
     check_counts(&p, combine, &vary)?;
@@ -373,7 +376,8 @@ mod tests {
             ("\nbogus = 1\n", "s.toml:2:", "unknown sweep key `bogus`"),
             ("combine = \"zip\"\n[vary]\na = [1, 2]\nb = [1]\n", "s.toml:4:", "`b` has 1 values"),
             ("[slurm]\npartition = \"debug\"\nnodes = 2\n", "s.toml:3:", "slurm.nodes"),
-            ("[set]\na = 1\n[vary]\na = [1]\n", "s.toml:4:", "in [vary] and in [set]"),
+            ("[set]\na = 1\n[vary]\na = [1]\n", "s.toml:4:", "`a` is given twice (also at line 2)"),
+            ("[vary]\n\"ship.speed\" = [1]\n[vary.ship]\nspeed = [2]\n", "s.toml:4:", "`ship.speed` is given twice"),
             ("[vary]\na = 3\n", "s.toml:2:", "vary `a`"),
         ];
         for (text, at, what) in cases {
