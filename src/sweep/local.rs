@@ -92,12 +92,15 @@ fn run_case(exe: &Path, dir: &Path) -> Result<(), String> {
             .stderr(err)
             .status()
             .map_err(|e| format!("cannot start {}: {e}", exe.display()))?;
+        // The run's last line says why it stopped ("error: ...").
+        let last = std::fs::read_to_string(dir.join(LOG)).ok().and_then(|t| t.lines().rev().find(|l| !l.trim().is_empty()).map(str::to_string));
+        let why = |what: String| last.as_ref().map_or(what.clone(), |l| format!("{what}: {}", l.trim()));
         match status.code() {
             Some(0) if super::is_complete(dir) => Ok(()),
             Some(0) => Err("exit status 0 but summary.json does not say completed".to_string()),
             Some(130) => Err("interrupted".to_string()),
-            Some(code) => Err(format!("exit status {code}")),
-            None => Err("killed by a signal".to_string()),
+            Some(code) => Err(why(format!("exit status {code}"))),
+            None => Err(why("killed by a signal".to_string())),
         }
     })();
     if let Err(why) = &result {

@@ -45,7 +45,7 @@ rm -f "$dir/{FAILED}"
 "$SHIPICE" run "$dir/case.toml" --out "$dir" --quiet >"$dir/{LOG}" 2>&1
 rc=$?
 if [ "$rc" -ne 0 ]; then
-  echo "exit status $rc (Slurm job ${{SLURM_ARRAY_JOB_ID:-?}}_${{SLURM_ARRAY_TASK_ID}})" >"$dir/{FAILED}"
+  echo "exit status $rc (Slurm job ${{SLURM_ARRAY_JOB_ID:-?}}_${{SLURM_ARRAY_TASK_ID}}): $(grep -v '^\s*$' "$dir/{LOG}" | tail -n 1)" >"$dir/{FAILED}"
 fi
 exit "$rc"
 "#,
