@@ -18,6 +18,8 @@
 //! carrying the normal and flare angle of its hull segment.
 //!
 //! # Forces (seed 000 eq. 2.2-2.6) on a piece of area dA, hull point velocity v (ship axes)
+//! Only pieces where the hull closes on the ice (vn > 0) carry pressure: crushing needs a
+//! closing velocity, and where the hull recedes the crushed ice is cleared at the end of the step.
 //!   Fcr = p dA, p = sigma_c (constant) or p = sigma_c (Ac / A_ref)^ex (pressure-area law, Tan
 //!   2013, with the zone's Ac);
 //!   vn = v . n_h (into the ice), vt = v . t, vn1 = vn cos(phi);
@@ -272,13 +274,19 @@ fn zone(k: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: (usize, Crossin
 pub fn zone_force(zone: &Zone, ice: &ContactIce, waterline_height: f64, velocity_at: impl Fn(P2) -> P2) -> ZoneForce {
     let p = ice.crushing.pressure(zone.area);
     let mut out = ZoneForce::default();
-    let mut weighted = (0.0, 0.0);
-    for (i, piece) in zone.pieces.iter().enumerate() {
+    // (vn_rel dA, phi dA, dA) over the pieces that carry pressure.
+    let mut weighted = (0.0, 0.0, 0.0);
+    for piece in &zone.pieces {
         let (sin_phi, cos_phi) = piece.flare.sin_cos();
         let f_cr = p * piece.area;
         let t = left(piece.normal_h);
         let v = velocity_at(piece.point);
         let (vn, vt) = (dot(v, piece.normal_h), dot(v, t));
+        if vn <= 0.0 {
+            // The hull is not closing on the ice here (aft of the shoulder, or moving away): no
+            // crushing pressure; the crushed ice is cleared at the end of the step.
+            continue;
+        }
         let vn1 = vn * cos_phi;
         let slip = vt.hypot(vn1);
         let (f_h, f_v) = if slip > 1e-9 {
@@ -303,16 +311,17 @@ pub fn zone_force(zone: &Zone, ice: &ContactIce, waterline_height: f64, velocity
         out.moment[2] += cross([r[0], r[1]], [f[0], f[1]]);
         out.vertical_on_ice += vertical;
         let vn_rel = vn * sin_phi;
-        if i == 0 {
+        if weighted.2 == 0.0 {
             out.normal_speed_first = vn_rel;
         }
         out.normal_speed_last = vn_rel;
         weighted.0 += vn_rel * piece.area;
         weighted.1 += piece.flare * piece.area;
+        weighted.2 += piece.area;
     }
-    if zone.area > 0.0 {
-        out.normal_speed_mean = weighted.0 / zone.area;
-        out.flare_mean = weighted.1 / zone.area;
+    if weighted.2 > 0.0 {
+        out.normal_speed_mean = weighted.0 / weighted.2;
+        out.flare_mean = weighted.1 / weighted.2;
     }
     out
 }
