@@ -1,4 +1,5 @@
-//! The `shipice` command line: run a case, check a case, benchmark the FE step.
+//! The `shipice` command line: run a case, resume a run from its checkpoint, check a case,
+//! benchmark the FE step.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -26,6 +27,15 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
         /// No progress line.
+        #[arg(long)]
+        quiet: bool,
+        /// Write a restart checkpoint every T s of simulated time (= --set run.checkpoint_interval=T).
+        #[arg(long, value_name = "T")]
+        checkpoint_every: Option<f64>,
+    },
+    /// Continue the run in DIR from its checkpoint (DIR/checkpoint.bin) to the case's end time.
+    Resume {
+        dir: PathBuf,
         #[arg(long)]
         quiet: bool,
     },
@@ -65,7 +75,15 @@ const EXIT_INTERRUPTED: u8 = 130;
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Run { case, out, overrides, quiet } => run(case, out, overrides, quiet),
+        Command::Run { case, out, mut overrides, quiet, checkpoint_every } => {
+            overrides.extend(checkpoint_every.map(|t| format!("run.checkpoint_interval={t}")));
+            run(case, out, overrides, quiet)
+        }
+        Command::Resume { dir, quiet } => {
+            shipice::fe::run::install_interrupt_handler();
+            println!("shipice {}: resuming {}", env!("CARGO_PKG_VERSION"), dir.display());
+            finish(shipice::fe::run::resume(&dir, !quiet), &dir)
+        }
         Command::Check { case, overrides } => match case::load(Some(&case), &overrides) {
             Ok(loaded) => {
                 println!("{}: ok ({} mode)", loaded.source_name, mode_name(loaded.case.mode));
@@ -123,7 +141,12 @@ fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, overrides: Vec<String>,
     shipice::fe::run::install_interrupt_handler();
     println!("shipice {}: {} -> {}", env!("CARGO_PKG_VERSION"), loaded.source_name, out.display());
     println!("  {}", loaded.case.title);
-    match shipice::fe::run::run(&loaded, &out, !quiet) {
+    finish(shipice::fe::run::run(&loaded, &out, !quiet), &out)
+}
+
+/// Reports a finished, stopped or failed run and gives its exit status.
+fn finish(result: Result<serde_json::Value, shipice::fe::run::RunError>, out: &std::path::Path) -> ExitCode {
+    match result {
         Ok(s) => {
             println!(
                 "  completed: {} steps, {:.4} s simulated in {:.2} s wall, {} of {} elements eroded, energy error {:.3} %",

@@ -76,6 +76,12 @@ pub fn load_str(
     load_text(text, source_name, PathBuf::from("."), overrides)
 }
 
+/// Same as `load_str` with relative paths starting at `base_dir` and no overrides: reloads
+/// a resolved case saved elsewhere (a checkpoint).
+pub fn load_str_in(text: &str, source_name: &str, base_dir: &Path) -> Result<LoadedCase, CaseError> {
+    load_text(text, source_name, base_dir.to_path_buf(), &[])
+}
+
 fn load_text(
     text: &str,
     source_name: &str,

@@ -131,6 +131,9 @@ pub struct Run {
     pub gravity: f64,
     /// Worker threads; 0 = all cores.
     pub threads: usize,
+    /// Interval between restart checkpoints (OUT/checkpoint.bin), s of simulated time;
+    /// 0 = none (an interrupted run still writes one).
+    pub checkpoint_interval: f64,
 }
 
 impl Default for Run {
@@ -141,6 +144,7 @@ impl Default for Run {
             history_interval: 0.0,
             gravity: 9.81,
             threads: 0,
+            checkpoint_interval: 0.0,
         }
     }
 }
@@ -165,6 +169,8 @@ pub struct Fe {
     pub contact: ContactSettings,
     /// Largest relative energy-balance error before the run stops with a diagnosis, -.
     pub max_energy_error: f64,
+    /// The run stops when the stable step falls below this fraction of the initial one, -.
+    pub min_time_step_fraction: f64,
 }
 
 impl Default for Fe {
@@ -182,6 +188,7 @@ impl Default for Fe {
             cone: ConeScenario::default(),
             contact: ContactSettings::default(),
             max_energy_error: 0.05,
+            min_time_step_fraction: 1e-3,
         }
     }
 }

@@ -88,6 +88,7 @@ fn ranges(case: &Case) -> Vec<Range> {
             "s",
         ),
         ("run.gravity", run.gravity, Ge(0.0), Le(100.0), "m/s^2"),
+        ("run.checkpoint_interval", run.checkpoint_interval, Ge(0.0), Hi::Any, "s"),
         ("fe.element_size", fe.element_size, Gt(0.0), Le(100.0), "m"),
         // Exact for any sensible count; a huge one still fails the bound.
         ("fe.layers", fe.layers as f64, Ge(1.0), Le(50.0), ""),
@@ -120,6 +121,8 @@ fn ranges(case: &Case) -> Vec<Range> {
             Le(10.0),
             "",
         ),
+        // Below 1e-9 the run would grind on for 1e9 times its planned steps.
+        ("fe.min_time_step_fraction", fe.min_time_step_fraction, Ge(1e-9), Lt(1.0), ""),
         (
             "fe.material.hardening_modulus",
             m.hardening_modulus,

@@ -50,7 +50,7 @@ pub struct KernelParams {
     pub erode_failed: bool,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ElementState {
     pub mp: MaterialPoint,
     /// Stiffness form: hourglass resultants, one 3-vector per mode (global frame); physical

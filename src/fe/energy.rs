@@ -5,7 +5,7 @@
 //! external forces (gravity, water, loads, support reactions, damping, and the drivers of the
 //! rigid bodies). Balance: E_kin + E_int + E_hg + E_eroded + E_contact - E_kin(0) = W_ext.
 
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Energies {
     pub kinetic: f64,
     pub internal: f64,

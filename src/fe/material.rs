@@ -14,7 +14,7 @@
 pub type Sym = [f64; 6];
 
 /// Material point state carried by each element.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MaterialPoint {
     pub deviator: Sym,
     pub pressure: f64,

@@ -32,7 +32,7 @@ impl std::fmt::Display for MeshError {
 impl std::error::Error for MeshError {}
 
 /// A quadrilateral face of the mesh with the elements on its two sides.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Face {
     /// Nodes, ordered outward for `elements[0]`.
     pub nodes: [u32; 4],

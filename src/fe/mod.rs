@@ -1,4 +1,5 @@
 //! Explicit finite-element mode: a Lagrangian ice body of one-point 8-node bricks.
+pub mod checkpoint;
 pub mod contact;
 pub mod element;
 pub mod energy;

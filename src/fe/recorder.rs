@@ -137,4 +137,24 @@ impl Recorder {
     pub fn n_frames(&self) -> usize {
         self.frames.len()
     }
+
+    /// The buffers a checkpoint saves, so that a resumed run writes the same results.h5.
+    pub fn snapshot(&self) -> RecorderState {
+        RecorderState { columns: self.columns.clone(), rows: self.rows.clone(), root: self.root.clone(), frames: self.frames.clone() }
+    }
+
+    /// A recorder holding a saved state, writing into `dir`.
+    pub fn restore(state: RecorderState, dir: &Path) -> Recorder {
+        let RecorderState { columns, rows, root, frames } = state;
+        Recorder { columns, rows, root, frames, dir: dir.to_path_buf() }
+    }
+}
+
+/// Time-history rows, the HDF5 tree (case, mesh, frames) and the XDMF frame list so far.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct RecorderState {
+    columns: Vec<String>,
+    rows: Vec<f64>,
+    root: Group,
+    frames: Vec<XdmfFrame>,
 }

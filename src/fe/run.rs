@@ -1,5 +1,7 @@
 //! Runs an FE case: build the model, step to `run.end_time`, record histories and frames,
-//! and write results.h5, results.xdmf and summary.json into the output directory. A
+//! and write results.h5, results.xdmf and summary.json into the output directory; writes
+//! restart checkpoints every `run.checkpoint_interval` and on Ctrl-C / SIGTERM, and resumes
+//! from one (`resume`). A
 //! numerical failure stops the run with a diagnosis; everything recorded up to the last good
 //! step stays on disk and summary.json says why it stopped.
 
@@ -10,12 +12,14 @@ use std::time::Instant;
 use serde_json::json;
 
 use crate::case::LoadedCase;
+use crate::fe::checkpoint::{self, Checkpoint, CheckpointError, SavedCase, CHECKPOINT_FILE};
 use crate::fe::recorder::Recorder;
 use crate::fe::scenario;
 use crate::fe::solver::{Simulation, Watchdog};
 
 /// Set by Ctrl-C / SIGTERM (`install_interrupt_handler`): the run stops at the end of the
-/// current step, writes everything recorded and reports `RunError::Interrupted`.
+/// current step, writes a checkpoint and everything recorded, and reports
+/// `RunError::Interrupted`.
 static STOP_REQUESTED: AtomicBool = AtomicBool::new(false);
 
 /// Installs the Ctrl-C / SIGTERM handler (once per process; later calls are ignored).
@@ -29,8 +33,11 @@ pub enum RunError {
     Output(crate::io::IoError),
     /// The solver stopped; the partial results are on disk.
     Numerical(crate::fe::solver::SolverError),
-    /// Stopped by Ctrl-C / SIGTERM at simulated time t; the results so far are on disk.
+    /// Stopped by Ctrl-C / SIGTERM at simulated time t; the results so far and a checkpoint
+    /// are on disk.
     Interrupted(f64),
+    /// The checkpoint cannot be read or does not fit its case.
+    Checkpoint(CheckpointError),
 }
 
 impl std::fmt::Display for RunError {
@@ -39,11 +46,21 @@ impl std::fmt::Display for RunError {
             RunError::Setup(m) => write!(f, "model setup failed: {m}"),
             RunError::Output(e) => write!(f, "writing results failed: {e}"),
             RunError::Numerical(e) => write!(f, "run stopped: {e} (results up to the last good step are kept)"),
-            RunError::Interrupted(t) => write!(f, "run interrupted at t = {t:.6e} s; the results so far are written"),
+            RunError::Interrupted(t) => write!(
+                f,
+                "run interrupted at t = {t:.6e} s; the results so far and a checkpoint are written (`shipice resume OUT` continues)"
+            ),
+            RunError::Checkpoint(e) => write!(f, "cannot resume: {e}"),
         }
     }
 }
 impl std::error::Error for RunError {}
+
+impl From<CheckpointError> for RunError {
+    fn from(e: CheckpointError) -> Self {
+        RunError::Checkpoint(e)
+    }
+}
 
 impl From<crate::io::IoError> for RunError {
     fn from(e: crate::io::IoError) -> Self {
@@ -51,52 +68,118 @@ impl From<crate::io::IoError> for RunError {
     }
 }
 
+/// Next output times of the driver loop; saved in checkpoints.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Schedule {
+    /// Number of the next frame (frames fall on multiples of `run.output_interval`).
+    pub frame: u64,
+    pub next_frame: f64,
+    pub next_history: f64,
+    /// Infinite without `run.checkpoint_interval`.
+    pub next_checkpoint: f64,
+}
+
+/// The last checkpoint written by this process (for summary.json).
+#[derive(Debug, Clone, Copy, Default)]
+struct CheckpointLog {
+    written: u64,
+    time: f64,
+    bytes: usize,
+    write_s: f64,
+}
+
 /// Runs the case into `out_dir`; returns the summary that was written to summary.json.
 pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_json::Value, RunError> {
-    let case = &loaded.case;
     let wall = Instant::now();
-    let setup = scenario::build(case).map_err(|e| RunError::Setup(e.to_string()))?;
-    let threads = case.run.threads;
-    let mut sim = Simulation::new(setup.model, threads).map_err(|e| RunError::Setup(e.to_string()))?;
-    for (body, contact) in setup.bodies {
-        sim.add_rigid_body(body, contact);
-    }
-    if case.fe.contact.self_contact {
-        sim.enable_self_contact(scenario::self_contact(case));
-    }
-    sim.watchdog = Watchdog { max_energy_error: case.fe.max_energy_error, ..Watchdog::default() };
+    let sim = build(loaded)?;
     std::fs::create_dir_all(out_dir)
         .map_err(|e| RunError::Setup(format!("cannot create output directory {}: {e}", out_dir.display())))?;
     let mut rec = Recorder::new(&sim, out_dir, &loaded.resolved_toml)?;
     rec.record_history(&sim);
     rec.record_frame(&sim)?;
     rec.write(&sim)?;
+    let run = &loaded.case.run;
+    let every = run.checkpoint_interval;
+    let schedule = Schedule {
+        frame: 1,
+        next_frame: run.output_interval,
+        next_history: run.history_interval,
+        next_checkpoint: if every > 0.0 { every } else { f64::INFINITY },
+    };
+    drive(loaded, out_dir, sim, rec, schedule, wall, progress)
+}
 
-    let end = case.run.end_time;
-    let (frame_dt, history_dt) = (case.run.output_interval, case.run.history_interval);
-    let (mut frame, mut next_history) = (1u64, history_dt);
-    let mut next_frame = frame_dt;
+/// Continues the run in `dir` from its checkpoint to the case's end time, rewriting
+/// results.h5, results.xdmf and summary.json as the uninterrupted run would have.
+pub fn resume(dir: &Path, progress: bool) -> Result<serde_json::Value, RunError> {
+    let wall = Instant::now();
+    let ck = checkpoint::read(&dir.join(CHECKPOINT_FILE))?;
+    let saved = &ck.case;
+    let mut loaded = crate::case::load_str_in(&saved.resolved_toml, &saved.source_name, &saved.base_dir)
+        .map_err(|e| CheckpointError(format!("the case saved in {} no longer loads: {e}", dir.join(CHECKPOINT_FILE).display())))?;
+    loaded.resolved_toml.clone_from(&saved.resolved_toml);
+    let mut sim = build(&loaded)?;
+    sim.restore(ck.sim)?;
+    let rec = Recorder::restore(ck.recorder, dir);
+    drive(&loaded, dir, sim, rec, ck.schedule, wall, progress)
+}
+
+/// The simulation of the case at t = 0: model, rigid bodies, self-contact, watchdog.
+fn build(loaded: &LoadedCase) -> Result<Simulation, RunError> {
+    let case = &loaded.case;
+    let setup = scenario::build(case).map_err(|e| RunError::Setup(e.to_string()))?;
+    let mut sim = Simulation::new(setup.model, case.run.threads).map_err(|e| RunError::Setup(e.to_string()))?;
+    for (body, contact) in setup.bodies {
+        sim.add_rigid_body(body, contact);
+    }
+    if case.fe.contact.self_contact {
+        sim.enable_self_contact(scenario::self_contact(case));
+    }
+    sim.watchdog = Watchdog { max_energy_error: case.fe.max_energy_error, min_dt_fraction: case.fe.min_time_step_fraction };
+    Ok(sim)
+}
+
+/// Steps to `run.end_time`, recording and checkpointing on the schedule, then writes the
+/// results and the summary.
+fn drive(
+    loaded: &LoadedCase,
+    out_dir: &Path,
+    mut sim: Simulation,
+    mut rec: Recorder,
+    mut schedule: Schedule,
+    wall: Instant,
+    progress: bool,
+) -> Result<serde_json::Value, RunError> {
+    let run = &loaded.case.run;
+    let (end, frame_dt, history_dt) = (run.end_time, run.output_interval, run.history_interval);
+    let resumed_from = (sim.steps > 0).then_some(sim.time);
+    let mut log = CheckpointLog::default();
     let mut last_report = Instant::now();
     let mut failure = None;
     while sim.time < end * (1.0 - 1e-12) {
-        // Land exactly on frame times and on the end time.
-        sim.dt = sim.dt.min(next_frame.min(end) - sim.time).max(1e-3 * sim.dt_initial);
         if STOP_REQUESTED.load(Ordering::SeqCst) {
             break;
         }
+        // Land exactly on frame times and on the end time.
+        sim.dt = sim.dt.min(schedule.next_frame.min(end) - sim.time).max(1e-3 * sim.dt_initial);
         if let Err(e) = sim.step() {
             failure = Some(e);
             break;
         }
-        if sim.time >= next_history * (1.0 - 1e-12) {
+        if sim.time >= schedule.next_history * (1.0 - 1e-12) {
             rec.record_history(&sim);
-            next_history = sim.time + history_dt;
+            schedule.next_history = sim.time + history_dt;
         }
-        if sim.time >= next_frame * (1.0 - 1e-12) {
+        if sim.time >= schedule.next_frame * (1.0 - 1e-12) {
             rec.record_frame(&sim)?;
             rec.write(&sim)?;
-            frame += 1;
-            next_frame = frame as f64 * frame_dt;
+            schedule.frame += 1;
+            schedule.next_frame = schedule.frame as f64 * frame_dt;
+        }
+        if sim.time >= schedule.next_checkpoint * (1.0 - 1e-12) {
+            let every = run.checkpoint_interval;
+            schedule.next_checkpoint = ((sim.time / every).floor() + 1.0) * every;
+            save_checkpoint(loaded, out_dir, &sim, &rec, &schedule, &mut log)?;
         }
         if progress && last_report.elapsed().as_secs_f64() > 1.0 {
             report_progress(sim.time, end, wall.elapsed().as_secs_f64());
@@ -107,21 +190,51 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
         report_progress(sim.time, end, wall.elapsed().as_secs_f64());
         eprintln!();
     }
+    let interrupted = failure.is_none() && STOP_REQUESTED.load(Ordering::SeqCst);
+    // Before the closing history row, which the run would not have recorded here.
+    let saved = if interrupted { save_checkpoint(loaded, out_dir, &sim, &rec, &schedule, &mut log) } else { Ok(()) };
     if failure.is_none() {
         rec.record_history(&sim);
     }
     rec.write(&sim)?;
-    let interrupted = failure.is_none() && STOP_REQUESTED.load(Ordering::SeqCst);
-    let mut summary = summary(loaded, &sim, &rec, wall.elapsed().as_secs_f64(), threads, failure.as_ref());
+    let mut summary = summary(loaded, &sim, &rec, wall.elapsed().as_secs_f64(), run.threads, failure.as_ref());
     if interrupted {
         summary["status"] = "interrupted".into();
     }
+    summary["resumed_from_time_s"] = resumed_from.into();
+    if log.written > 0 {
+        summary["checkpoint"] = json!({
+            "file": CHECKPOINT_FILE, "written": log.written, "time_s": log.time, "bytes": log.bytes, "write_s": log.write_s,
+        });
+    }
     crate::io::write_summary(&out_dir.join("summary.json"), &summary)?;
+    saved?;
     match failure {
         Some(e) => Err(RunError::Numerical(e)),
         None if interrupted => Err(RunError::Interrupted(sim.time)),
         None => Ok(summary),
     }
+}
+
+fn save_checkpoint(
+    loaded: &LoadedCase,
+    out_dir: &Path,
+    sim: &Simulation,
+    rec: &Recorder,
+    schedule: &Schedule,
+    log: &mut CheckpointLog,
+) -> Result<(), RunError> {
+    let started = Instant::now();
+    let base_dir = std::fs::canonicalize(&loaded.base_dir).unwrap_or_else(|_| loaded.base_dir.clone());
+    let ck = Checkpoint {
+        case: SavedCase { resolved_toml: loaded.resolved_toml.clone(), source_name: loaded.source_name.clone(), base_dir },
+        schedule: *schedule,
+        sim: sim.snapshot(),
+        recorder: rec.snapshot(),
+    };
+    let bytes = checkpoint::write(&out_dir.join(CHECKPOINT_FILE), &ck)?;
+    *log = CheckpointLog { written: log.written + 1, time: sim.time, bytes, write_s: started.elapsed().as_secs_f64() };
+    Ok(())
 }
 
 fn report_progress(t: f64, end: f64, elapsed: f64) {

@@ -53,7 +53,7 @@ pub struct Penetration {
     pub force: Vec3,
 }
 
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct SelfContact {
     /// Candidate faces (indices into the exterior list) of each contact node.
     candidates: Vec<(u32, Vec<u32>)>,

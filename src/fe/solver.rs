@@ -24,19 +24,20 @@ use crate::fe::self_contact::{SelfContact, SelfContactParams};
 /// Why a run stopped early.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SolverError {
-    InvertedElement { element: usize, volume: f64, time: f64 },
+    InvertedElement { element: usize, nodes: [u32; 8], volume: f64, time: f64 },
     NotFinite { node: usize, time: f64 },
     EnergyError { error: f64, limit: f64, time: f64 },
-    TimeStepCollapse { dt: f64, dt0: f64, time: f64 },
+    /// `element` controls the stable step; `fraction` is `fe.min_time_step_fraction`.
+    TimeStepCollapse { dt: f64, dt0: f64, fraction: f64, element: usize, time: f64 },
     NoLiveElements { time: f64 },
 }
 
 impl std::fmt::Display for SolverError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SolverError::InvertedElement { element, volume, time } => write!(
+            SolverError::InvertedElement { element, nodes, volume, time } => write!(
                 f,
-                "element {element} inverted (volume {volume:.3e} m^3) at t = {time:.6e} s: the mesh has collapsed there"
+                "element {element} (nodes {nodes:?}) inverted (volume {volume:.3e} m^3) at t = {time:.6e} s: the mesh has collapsed there"
             ),
             SolverError::NotFinite { node, time } => {
                 write!(f, "non-finite position or velocity at node {node} at t = {time:.6e} s (numerical blow-up)")
@@ -47,9 +48,9 @@ impl std::fmt::Display for SolverError {
                 100.0 * error,
                 100.0 * limit
             ),
-            SolverError::TimeStepCollapse { dt, dt0, time } => write!(
+            SolverError::TimeStepCollapse { dt, dt0, fraction, element, time } => write!(
                 f,
-                "time step collapsed to {dt:.3e} s (initial {dt0:.3e} s) at t = {time:.6e} s"
+                "time step collapsed to {dt:.3e} s, below {fraction:e} (fe.min_time_step_fraction) of the initial {dt0:.3e} s, at t = {time:.6e} s; element {element} controls it (severely distorted or compressed)"
             ),
             SolverError::NoLiveElements { time } => write!(f, "all elements have eroded at t = {time:.6e} s"),
         }
@@ -58,7 +59,7 @@ impl std::fmt::Display for SolverError {
 impl std::error::Error for SolverError {}
 
 /// Where the step time goes (wall seconds, accumulated).
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Timing {
     pub steps_s: f64,
     pub elements_s: f64,
@@ -108,32 +109,32 @@ pub struct Simulation {
     pub contact_nodes_in_contact: Vec<usize>,
     /// Ice-ice self-contact (`enable_self_contact`) and the number of penetrating nodes in the
     /// last step.
-    self_contact: Option<(SelfContactParams, SelfContact)>,
+    pub(crate) self_contact: Option<(SelfContactParams, SelfContact)>,
     pub self_contact_nodes: usize,
-    contact_nodes: Vec<u32>,
+    pub(crate) contact_nodes: Vec<u32>,
     /// Nodes of the live exterior faces (the self-contact nodes).
-    surface_nodes: Vec<u32>,
-    node_area: Vec<f64>,
+    pub(crate) surface_nodes: Vec<u32>,
+    pub(crate) node_area: Vec<f64>,
     node_volume: Vec<f64>,
-    tangential: Vec<Vec<Vec3>>,
-    f_contact: Vec<Vec3>,
-    f_contact_old: Vec<Vec3>,
-    in_contact: Vec<bool>,
+    pub(crate) tangential: Vec<Vec<Vec3>>,
+    pub(crate) f_contact: Vec<Vec3>,
+    pub(crate) f_contact_old: Vec<Vec3>,
+    pub(crate) in_contact: Vec<bool>,
     /// Raw work accumulators: all external forces on the ice (contact included), contact
     /// forces on the ice, and the drivers of the rigid bodies.
-    work_on_ice: f64,
-    work_contact_on_ice: f64,
-    work_drivers: f64,
+    pub(crate) work_on_ice: f64,
+    pub(crate) work_contact_on_ice: f64,
+    pub(crate) work_drivers: f64,
     incidence: Incidence,
     faces: Vec<Face>,
     /// Faces with exactly one live element, oriented outward of it.
-    exterior: Vec<Face>,
+    pub(crate) exterior: Vec<Face>,
     element_faces: Vec<[u32; 6]>,
     element_force: Vec<[Vec3; 8]>,
     element_buoyancy: Vec<f64>,
-    element_event: Vec<u8>,
-    f_ext: Vec<Vec3>,
-    f_ext_old: Vec<Vec3>,
+    pub(crate) element_event: Vec<u8>,
+    pub(crate) f_ext: Vec<Vec3>,
+    pub(crate) f_ext_old: Vec<Vec3>,
     f_int: Vec<Vec3>,
     reaction: Vec<Vec3>,
     /// Per node and component: index of the prescribing BC, or u32::MAX.
@@ -245,7 +246,7 @@ impl Simulation {
         }
         sim.rebuild_exterior();
         // Forces at t = 0 (zero increments), the first acceleration and the first step.
-        let dt_min = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
+        let (dt_min, _) = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
         sim.dt = sim.model.time_step_scale * dt_min;
         sim.dt_initial = sim.dt;
         sim.energy.kinetic = sim.kinetic_energy();
@@ -309,7 +310,7 @@ impl Simulation {
         // 2. Forces and accelerations at t(n+1).
         std::mem::swap(&mut self.f_ext, &mut self.f_ext_old);
         std::mem::swap(&mut self.f_contact, &mut self.f_contact_old);
-        let dt_min = self.forces(dt)?;
+        let (dt_min, dt_element) = self.forces(dt)?;
         self.time = t_new;
         // 3. External work over the step (trapezoidal, dx = dt v(n+1/2)), full-step velocity,
         //    kinetic energy; chunked so the sums do not depend on the thread count.
@@ -357,17 +358,17 @@ impl Simulation {
         self.steps += 1;
         self.energy.update_scale();
         self.dt = self.model.time_step_scale * dt_min;
-        self.check()?;
+        self.check(dt_element)?;
         Ok(())
     }
 
     /// Element forces, external forces (support reactions included, in `f_ext`) and
-    /// accelerations at the current x and half-step v. Returns min dt_e.
-    fn forces(&mut self, dt: f64) -> Result<f64, SolverError> {
+    /// accelerations at the current x and half-step v. Returns min dt_e and its element.
+    fn forces(&mut self, dt: f64) -> Result<(f64, usize), SolverError> {
         let started = Instant::now();
         let pass = self.element_pass(dt);
         self.timing.elements_s += started.elapsed().as_secs_f64();
-        let (dt_min, inverted, failed) = (pass.dt_min, pass.inverted, pass.failed);
+        let (dt_min, dt_element, inverted, failed) = (pass.dt_min, pass.dt_element, pass.inverted, pass.failed);
         self.energy.internal = pass.internal;
         self.energy.hourglass = pass.hourglass;
         self.energy.eroded += pass.eroded_now;
@@ -376,7 +377,8 @@ impl Simulation {
             if volume.is_nan() {
                 return Err(SolverError::NotFinite { node: self.first_non_finite_node(), time });
             }
-            return Err(SolverError::InvertedElement { element, volume, time });
+            let nodes = self.model.mesh.hexes[element];
+            return Err(SolverError::InvertedElement { element, nodes, volume, time });
         }
         if failed > 0 {
             self.erode_failed();
@@ -451,7 +453,7 @@ impl Simulation {
             }
             self.reactions[b] = total;
         }
-        Ok(dt_min)
+        Ok((dt_min, dt_element))
     }
 
     /// Penalty contact of the ice surface with every rigid body: forces into `f_contact` and
@@ -650,13 +652,14 @@ impl Simulation {
         (0..self.x.len()).find(|&n| !(self.x[n].iter().chain(&self.v[n]).all(|a| a.is_finite()))).unwrap_or(0)
     }
 
-    /// The numerical watchdog.
-    fn check(&self) -> Result<(), SolverError> {
+    /// The numerical watchdog; `dt_element` controls the stable step.
+    fn check(&self, dt_element: usize) -> Result<(), SolverError> {
         if !self.energy.kinetic.is_finite() || !self.dt.is_finite() {
             return Err(SolverError::NotFinite { node: self.first_non_finite_node(), time: self.time });
         }
         if self.dt < self.watchdog.min_dt_fraction * self.dt_initial {
-            return Err(SolverError::TimeStepCollapse { dt: self.dt, dt0: self.dt_initial, time: self.time });
+            let (dt, dt0, fraction, time) = (self.dt, self.dt_initial, self.watchdog.min_dt_fraction, self.time);
+            return Err(SolverError::TimeStepCollapse { dt, dt0, fraction, element: dt_element, time });
         }
         let error = self.energy.error();
         if self.steps > 100 && error > self.watchdog.max_energy_error {
@@ -704,7 +707,10 @@ fn element_loop<M: Material>(
                     Some(w) if st.alive => w.nodal_buoyancy(&xe, st.volume),
                     _ => 0.0,
                 };
-                sum.dt_min = sum.dt_min.min(dt_e);
+                if dt_e < sum.dt_min {
+                    sum.dt_min = dt_e;
+                    sum.dt_element = e;
+                }
                 if st.alive {
                     sum.internal += st.internal_energy;
                     sum.hourglass += st.hourglass_energy;
@@ -731,6 +737,7 @@ fn element_loop<M: Material>(
     // Combined in chunk order: the sums do not depend on the thread count.
     chunks.into_iter().fold(PassSummary::default(), |a, b| PassSummary {
         dt_min: a.dt_min.min(b.dt_min),
+        dt_element: if b.dt_min < a.dt_min { b.dt_element } else { a.dt_element },
         inverted: first_by_index(a.inverted, b.inverted),
         failed: a.failed + b.failed,
         internal: a.internal + b.internal,
@@ -739,11 +746,13 @@ fn element_loop<M: Material>(
     })
 }
 
-/// What one element pass found: the stable step, the first inverted element, the failures,
+/// What one element pass found: the stable step and its element, the first inverted element, the failures,
 /// and the energies of the live elements (and of those that eroded in this pass).
 #[derive(Debug, Clone, Copy)]
 struct PassSummary {
     dt_min: f64,
+    /// The element with the smallest dt_e (the first of equals).
+    dt_element: usize,
     inverted: Option<(usize, f64)>,
     failed: usize,
     internal: f64,
@@ -753,7 +762,7 @@ struct PassSummary {
 
 impl Default for PassSummary {
     fn default() -> Self {
-        PassSummary { dt_min: f64::INFINITY, inverted: None, failed: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0 }
+        PassSummary { dt_min: f64::INFINITY, dt_element: 0, inverted: None, failed: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0 }
     }
 }
 

@@ -18,7 +18,7 @@ use std::collections::HashSet;
 use super::IoError;
 
 /// An attribute value. `F64s` is a 1-D array (possibly empty).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Attr {
     F64(f64),
     I64(i64),
@@ -27,7 +27,7 @@ pub enum Attr {
 }
 
 /// The flat, row-major values of a dataset.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Data {
     F64(Vec<f64>),
     I64(Vec<i64>),
@@ -51,7 +51,7 @@ impl Data {
 }
 
 /// An n-dimensional array with its attributes.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Dataset {
     pub shape: Vec<usize>,
     pub data: Data,
@@ -117,7 +117,7 @@ impl Dataset {
 }
 
 /// A group: attributes, datasets and sub-groups, each kept in insertion order.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Group {
     pub attrs: Vec<(String, Attr)>,
     pub datasets: Vec<(String, Dataset)>,

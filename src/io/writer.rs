@@ -73,8 +73,13 @@ pub(crate) fn replace_atomically(
 
 /// Writes `text` to `path` atomically.
 pub(crate) fn write_text_atomic(path: &Path, text: &str) -> Result<(), IoError> {
+    write_bytes_atomic(path, text.as_bytes())
+}
+
+/// Writes `bytes` to `path` atomically.
+pub(crate) fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
     replace_atomically(path, |tmp| {
-        fs::write(tmp, text).map_err(|e| IoError::caused(tmp, "cannot write file", e))
+        fs::write(tmp, bytes).map_err(|e| IoError::caused(tmp, "cannot write file", e))
     })
 }
 

@@ -32,7 +32,7 @@ use super::writer::write_text_atomic;
 use super::IoError;
 
 /// One output time of the temporal collection.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct XdmfFrame {
     pub time: f64,
     /// HDF5 group holding this frame's fields, e.g. "frames/0003".
