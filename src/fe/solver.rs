@@ -50,7 +50,7 @@ impl std::fmt::Display for SolverError {
             ),
             SolverError::TimeStepCollapse { dt, dt0, fraction, element, time } => write!(
                 f,
-                "time step collapsed to {dt:.3e} s, below {fraction:e} (fe.min_time_step_fraction) of the initial {dt0:.3e} s, at t = {time:.6e} s; element {element} controls it (severely distorted or compressed)"
+                "time step collapsed to {dt:.3e} s, below {fraction} (fe.min_time_step_fraction) of the initial {dt0:.3e} s, at t = {time:.6e} s; element {element} controls it (severely distorted or compressed)"
             ),
             SolverError::NoLiveElements { time } => write!(f, "all elements have eroded at t = {time:.6e} s"),
         }
@@ -807,7 +807,10 @@ mod tests {
     fn watchdog_detects_time_step_collapse() {
         let mut sim = Simulation::new(cube_model(), 1).unwrap();
         sim.watchdog.min_dt_fraction = 2.0;
-        assert!(matches!(sim.step(), Err(SolverError::TimeStepCollapse { .. })));
+        let err = sim.step().unwrap_err();
+        assert!(matches!(err, SolverError::TimeStepCollapse { element, .. } if element < 8), "{err:?}");
+        let text = err.to_string();
+        assert!(text.contains("below 2 (fe.min_time_step_fraction)") && text.contains("element "), "{text}");
     }
 
     #[test]
@@ -816,7 +819,14 @@ mod tests {
         // Drive the top centre node through the bottom of the cube in one step.
         let top_centre = sim.model.mesh.nodes_where(|p| (p[0] - 0.5).abs() < 1e-9 && (p[1] - 0.5).abs() < 1e-9 && p[2] > 0.99)[0];
         sim.v[top_centre as usize] = [0.0, 0.0, -4.0 / sim.dt];
-        assert!(matches!(sim.step(), Err(SolverError::InvertedElement { .. })));
+        let err = sim.step().unwrap_err();
+        match &err {
+            SolverError::InvertedElement { element, nodes, .. } => {
+                assert!(nodes.contains(&top_centre) && *nodes == sim.model.mesh.hexes[*element]);
+            }
+            other => panic!("expected InvertedElement, got {other:?}"),
+        }
+        assert!(err.to_string().contains(&format!("{top_centre}")), "{err}");
     }
 
     #[test]
