@@ -1,9 +1,8 @@
 //! Runs an FE case: build the model, step to `run.end_time`, record histories and frames,
 //! and write results.h5, results.xdmf and summary.json into the output directory; writes
 //! restart checkpoints every `run.checkpoint_interval` and on Ctrl-C / SIGTERM, and resumes
-//! from one (`resume`). A
-//! numerical failure stops the run with a diagnosis; everything recorded up to the last good
-//! step stays on disk and summary.json says why it stopped.
+//! from one (`resume`). A numerical failure stops the run with a diagnosis; everything
+//! recorded up to the last good step stays on disk and summary.json says why it stopped.
 
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
