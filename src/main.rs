@@ -1,4 +1,5 @@
-//! The `shipice` command line: run a case, check a case, sweep case keys, benchmark the FE step.
+//! The `shipice` command line: run a case, resume a run from its checkpoint, check a case,
+//! sweep case keys, benchmark the FE step.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -26,6 +27,15 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
         /// No progress line.
+        #[arg(long)]
+        quiet: bool,
+        /// Write a restart checkpoint every T s of simulated time (= --set run.checkpoint_interval=T).
+        #[arg(long, value_name = "T")]
+        checkpoint_every: Option<f64>,
+    },
+    /// Continue the run in DIR from its checkpoint (DIR/checkpoint.bin) to the case's end time.
+    Resume {
+        dir: PathBuf,
         #[arg(long)]
         quiet: bool,
     },
@@ -67,7 +77,15 @@ const EXIT_INTERRUPTED: u8 = 130;
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Run { case, out, overrides, quiet } => run(case, out, overrides, quiet),
+        Command::Run { case, out, mut overrides, quiet, checkpoint_every } => {
+            overrides.extend(checkpoint_every.map(|t| format!("run.checkpoint_interval={t}")));
+            run(case, out, overrides, quiet)
+        }
+        Command::Resume { dir, quiet } => {
+            shipice::fe::run::install_interrupt_handler();
+            println!("shipice {}: resuming {}", env!("CARGO_PKG_VERSION"), dir.display());
+            finish(shipice::fe::run::resume(&dir, !quiet), &dir)
+        }
         Command::Check { case, overrides } => match case::load(Some(&case), &overrides) {
             Ok(loaded) => {
                 println!("{}: ok ({} mode)", loaded.source_name, mode_name(loaded.case.mode));
@@ -127,8 +145,13 @@ fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, overrides: Vec<String>,
         Mode::Fe => shipice::fe::run::run(&loaded, &out, !quiet),
         Mode::Reduced => shipice::reduced::run::run(&loaded, &out, !quiet),
     };
+    finish(result, &out)
+}
+
+/// Reports a finished, stopped or failed run and gives its exit status.
+fn finish(result: Result<serde_json::Value, shipice::fe::run::RunError>, out: &std::path::Path) -> ExitCode {
     match result {
-        Ok(s) if loaded.case.mode == Mode::Reduced => {
+        Ok(s) if s["mode"] == "reduced" => {
             let kn = |k: &str| s[k].as_f64().map(|v| format!("{:.0} kN", v / 1e3)).unwrap_or_else(|| "n/a (no steady window)".into());
             println!(
                 "  completed: {} steps, {:.1} s simulated in {:.2} s wall, {} pieces broken",
