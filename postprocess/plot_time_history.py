@@ -38,7 +38,7 @@ def main():
     t = col["time"]
     forces = args.force
     if not forces:
-        candidates = [c for c in cols if c.startswith("reaction_") or "_force_" in c]
+        candidates = [c for c in cols if c.startswith("reaction_") or "_force_" in c or c == "ice_resistance"]
         forces = sorted(candidates, key=lambda c: -np.abs(col[c]).max())[:4]
     missing = [c for c in forces if c not in col]
     if missing:
@@ -47,12 +47,26 @@ def main():
     for name in ("kinetic_energy", "internal_energy", "hourglass_energy", "eroded_energy", "contact_energy", "external_work"):
         if name in col:
             ax1.plot(t, col[name], label=name.replace("_", " "))
-    ax1b = ax1.twinx()
-    ax1b.plot(t, 100 * col["energy_error"], "k:", lw=1, label="energy error (%)")
-    ax1b.set_ylabel("energy error (%)")
-    ax1.set(ylabel="energy (J)", title=f"{args.run_dir.name}: energy balance")
+    if "energy_error" in col:
+        ax1b = ax1.twinx()
+        ax1b.plot(t, 100 * col["energy_error"], "k:", lw=1, label="energy error (%)")
+        ax1b.set_ylabel("energy error (%)")
+        ax1.set(ylabel="energy (J)", title=f"{args.run_dir.name}: energy balance")
+    else:
+        # Reduced mode: the ship's motions instead of the FE energy balance.
+        for name in ("heave", "pitch", "surge_velocity"):
+            if name in col:
+                ax1.plot(t, col[name], label=name.replace("_", " "))
+        ax1.set(ylabel="m, rad, m/s", title=f"{args.run_dir.name}: ship motions")
     ax1.legend(fontsize=8, loc="upper left")
-    t0 = args.t_from if args.t_from is not None else 0.2 * t[-1]
+    # Default window: the run's own steady window (summary.json), else the last 80 %.
+    t0 = args.t_from
+    summary = args.run_dir / "summary.json"
+    if t0 is None and summary.exists():
+        import json
+        t0 = (json.loads(summary.read_text()).get("steady_window") or {}).get("start_s")
+    if t0 is None:
+        t0 = 0.2 * t[-1]
     window = t >= t0
     for name in forces:
         line, = ax2.plot(t, col[name], lw=0.8, label=name)
