@@ -241,6 +241,8 @@ fn summary(loaded: &LoadedCase, sim: &Simulation, info: &ShipInfo, w: &Window, w
             "lindqvist_total_N": info.lindqvist.total,
             "lindqvist_submersion_N": info.lindqvist.submersion,
             "riska_N": info.riska,
+            "lindqvist_attained_speed_m_s": info.lindqvist_attained_speed,
+            "riska_attained_speed_m_s": info.riska_attained_speed,
         },
     })
 }

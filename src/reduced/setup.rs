@@ -14,7 +14,7 @@ use super::hull_line::HullLine;
 use super::ship::{MassInput, ShipModel, ShipState, SURGE};
 use super::simulation::{Clearing, Params, Simulation, Thrust};
 use crate::case::{Bending, Crushing, HullName, LoadedCase, Propulsion};
-use crate::empirical::{lindqvist, riska, LindqvistInput, LindqvistResistance, RiskaInput};
+use crate::empirical::{attained_speed, lindqvist, riska, LindqvistInput, LindqvistResistance, RiskaInput};
 use crate::hull::{self, HullParticulars, HullResolution, TriSurface};
 
 /// Ship advance per step of the automatic time step (`reduced.time_step = 0`), m: a tenth of
@@ -37,6 +37,10 @@ pub struct ShipInfo {
     /// Lindqvist (1989) and Riska et al. (1997) estimates at the case's speed and ice, N.
     pub lindqvist: LindqvistResistance,
     pub riska: f64,
+    /// With net thrust: the speeds at which the Lindqvist and the Riska resistance equal the
+    /// net thrust (`empirical::attained_speed`), m/s.
+    pub lindqvist_attained_speed: Option<f64>,
+    pub riska_attained_speed: Option<f64>,
     /// Distance into the ice after which the steady window opens, m.
     pub steady_after: f64,
 }
@@ -124,7 +128,7 @@ pub fn build(loaded: &LoadedCase) -> Result<Setup, String> {
         waterline_angle_rad: entrance_angle,
     };
     let lq = lindqvist(&lindqvist_input);
-    let riska_r = riska(&RiskaInput {
+    let riska_input = RiskaInput {
         breadth,
         length,
         parallel_midbody_length,
@@ -133,7 +137,14 @@ pub fn build(loaded: &LoadedCase) -> Result<Setup, String> {
         thickness: ice.thickness,
         stem_angle_rad: stem_angle,
         speed: case.ship.speed,
-    });
+    };
+    let riska_r = riska(&riska_input);
+    let (t_b, v_ow) = (case.ship.bollard_pull, case.ship.open_water_speed);
+    let self_propelled = case.ship.propulsion == Propulsion::NetThrust;
+    let lindqvist_attained_speed = self_propelled
+        .then(|| attained_speed(t_b, v_ow, |v| lindqvist(&LindqvistInput { speed: v, ..lindqvist_input }).total))
+        .flatten();
+    let riska_attained_speed = self_propelled.then(|| attained_speed(t_b, v_ow, |v| riska(&RiskaInput { speed: v, ..riska_input }))).flatten();
     let crushing = match r.crushing {
         Crushing::Constant => CrushingLaw::Constant { strength: ice.crushing_strength },
         Crushing::PressureArea => CrushingLaw::PressureArea { strength: ice.crushing_strength, reference_area: r.pressure_area_reference, exponent: r.pressure_area_exponent },
@@ -179,6 +190,8 @@ pub fn build(loaded: &LoadedCase) -> Result<Setup, String> {
         heave_period,
         lindqvist: lq,
         riska: riska_r,
+        lindqvist_attained_speed,
+        riska_attained_speed,
         steady_after: if r.steady_after > 0.0 { r.steady_after } else { 0.5 * length },
     };
     Ok(Setup { sim: Simulation::new(edge, line, ship, state, params), info })
