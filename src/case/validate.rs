@@ -3,7 +3,7 @@
 
 use super::error::CaseError;
 use super::origins::Origins;
-use super::schema::{Case, Dof, Fe, Propulsion, Reduced, Scenario, Ship};
+use super::schema::{Case, Dof, Fe, Mode, Propulsion, Reduced, Scenario, Ship};
 use std::path::Path;
 use Hi::{Le, Lt};
 use Lo::{Ge, Gt};
@@ -215,8 +215,8 @@ fn ship_consistent(c: &Checker, case: &Case) -> Result<(), CaseError> {
         }
         Propulsion::Towed => {}
     }
-    if ship.hull_file.is_some() && ship.draught <= 0.0 {
-        let message = "ship.draught must be given (> 0, the waterline's z in the mesh's axes) with ship.hull_file".to_string();
+    if case.mode == Mode::Reduced && ship.hull_file.is_some() && ship.draught <= 0.0 {
+        let message = "ship.draught must be given (> 0, the waterline's z in the mesh's axes) with ship.hull_file in the reduced mode".to_string();
         return Err(c.cross_error("ship.draught", "ship.hull_file", message));
     }
     Ok(())
