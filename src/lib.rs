@@ -2,7 +2,7 @@
 //!
 //! Rooms: `case` (case files), `fe` (explicit FE mode), `reduced` (semi-empirical
 //! crushing-bending cycle model), `hull`, `empirical`, `io` (results files), `sweep`
-//! (parameter studies), `bench` (throughput harness).
+//! (parameter studies), `validate` (validation cases and report), `bench` (throughput harness).
 pub mod bench;
 pub mod case;
 pub mod empirical;
@@ -11,3 +11,4 @@ pub mod hull;
 pub mod io;
 pub mod reduced;
 pub mod sweep;
+pub mod validate;

@@ -47,6 +47,24 @@ enum Command {
     },
     /// Run a parameter sweep over case keys, or write it as a Slurm job array (docs/sweep.md).
     Sweep(shipice::sweep::SweepArgs),
+    /// Run the validation cases and write validation/REPORT.md.
+    Validate {
+        /// A case of validation/ (cone_indentation, uikku_level_ice, uikku_narrow_channel,
+        /// tor_viking) or all.
+        #[arg(default_value = "all")]
+        name: String,
+        #[arg(long, value_enum, default_value_t = shipice::validate::Modes::Both)]
+        mode: shipice::validate::Modes,
+        /// Coarse settings that finish in minutes (run in CI).
+        #[arg(long)]
+        quick: bool,
+        /// Where the runs go.
+        #[arg(long, default_value = "out/validate")]
+        out: PathBuf,
+        /// The report file.
+        #[arg(long, default_value = "validation/REPORT.md")]
+        report: PathBuf,
+    },
     /// Time the solver.
     Bench {
         #[command(subcommand)]
@@ -94,6 +112,16 @@ fn main() -> ExitCode {
             Err(e) => fail(&e),
         },
         Command::Sweep(args) => shipice::sweep::main(&args),
+        Command::Validate { name, mode, quick, out, report } => {
+            let settings = shipice::validate::Settings::new(quick, out);
+            match shipice::validate::validate(std::path::Path::new("validation"), &name, mode, &settings, &report) {
+                Ok(_) => {
+                    println!("report: {}", report.display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(&e),
+            }
+        }
         Command::Bench { what: BenchWhat::Fe { elements, steps, threads, json } } => {
             match shipice::bench::run_fe(elements, steps, threads) {
                 Ok(r) if json => {

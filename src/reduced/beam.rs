@@ -9,21 +9,25 @@
 //! Per unit width: D w'''' + m w_tt + k w = 0 on x > 0, with D the plate rigidity
 //! E h^3 / (12 (1 - nu^2)), k = rho_w g, m = rho_i h + rho_w lc (ice plus the added mass of deep
 //! water under a deflection that decays over lc: the added mass of a wavenumber-1/lc surface
-//! deflection is rho_w lc). Edge: w(0, t) = w_dot t, w''(0, t) = 0 (no moment). Failure when the
-//! largest |curvature| reaches that of the static failure, kappa_f = 2 sigma_f / (E' h).
+//! deflection is rho_w lc). Edge: no moment, and a load rising at the rate k_e w_dot, k_e the
+//! static edge stiffness (the crushing force grows as the hull advances; a prescribed edge
+//! velocity jump would instead give the Euler-Bernoulli beam an infinite edge curvature at
+//! once). Failure when the largest |curvature| reaches that of the static failure,
+//! kappa_f = 2 sigma_f / (E' h).
 //! Scales: x by lc = (D/k)^(1/4), t by sqrt(m/k), w by the static edge deflection at failure
 //!   w_f = kappa_f lc^2 / c_k,  c_k = e^(-pi/4) sin(pi/4) = 0.3224 (Hetenyi 1946),
 //! which leaves w'''' + w_tt + w = 0 with one parameter, the rate number
 //!   Pi = w_dot sqrt(m / k) / w_f.
 //! Static limit (Pi -> 0): w = e^(-x/sqrt 2) cos(x/sqrt 2), edge load 1/sqrt 2, largest
-//! curvature 0.3224 at x = pi/(2 sqrt 2) = 1.1107. The table holds, for a range of Pi, the edge
-//! load at failure over the static one and the crack distance over the static one.
+//! curvature 0.3224 at x = pi/(2 sqrt 2) = 1.1107; the static beam fails at t = 1/Pi. The table
+//! holds, for a range of Pi, the edge load at failure over the static one (Pi t_f) and the crack
+//! distance over the static one.
 //!
 //! # Numerics
 //! Central differences, h = 0.05, beam length 12 (the static deflection has decayed to 2e-4),
 //! ghost nodes for w'' = 0 at both ends and w = 0 at the far end, dt = 0.8 h^2/2 (the explicit
-//! limit of the fourth-order operator is h^2/2). The edge load is the shear D w''' at x = 0 from
-//! a one-sided second-order difference of the curvature.
+//! limit of the fourth-order operator is h^2/2); the edge load enters through the second ghost
+//! node (the shear by central differences).
 
 use std::sync::OnceLock;
 
@@ -56,32 +60,36 @@ pub fn failure(rate: f64) -> BeamFailure {
     let mut w_old = vec![0.0; n + 1];
     let mut next = vec![0.0; n + 1];
     let mut t = 0.0;
-    // Node i with ghosts: w[-1] = 2 w0 - w1 (w'' = 0 at the edge), w[n+1] = -w[n-1].
-    let at = |w: &[f64], i: isize| -> f64 {
-        if i < 0 {
-            2.0 * w[0] - w[1]
-        } else if i as usize > n {
-            -w[n - 1]
-        } else {
-            w[i as usize]
-        }
-    };
-    // Start from rest with the edge moving at the rate: w(-dt) = 0 at the edge as well.
-    w_old[0] = -rate * dt;
-    let t_end = 50.0 / rate.max(1e-3) + 50.0;
     loop {
-        for i in 1..n {
+        // Edge load P = Pi t / sqrt 2 (the static beam fails at t = 1/Pi). Ghosts at the edge:
+        // w'' = 0 gives w[-1] = 2 w0 - w1; the shear w''' = P gives w[-2].
+        let load = STATIC_LOAD * rate * t;
+        let g1 = 2.0 * w[0] - w[1];
+        let g2 = w[2] - 2.0 * w[1] + 2.0 * g1 - 2.0 * H * H * H * load;
+        // Far end: w = 0, w'' = 0 (ghost -w[n-1]).
+        let at = |w: &[f64], i: isize| -> f64 {
+            match i {
+                -2 => g2,
+                -1 => g1,
+                i if i as usize > n => -w[n - 1],
+                i => w[i as usize],
+            }
+        };
+        for i in 0..n {
             let ii = i as isize;
             let d4 = (at(&w, ii - 2) - 4.0 * at(&w, ii - 1) + 6.0 * w[i] - 4.0 * at(&w, ii + 1) + at(&w, ii + 2)) / h4;
             next[i] = 2.0 * w[i] - w_old[i] - dt * dt * (d4 + w[i]);
         }
-        t += dt;
-        next[0] = rate * t;
         next[n] = 0.0;
+        t += dt;
         // Rotate: old <- w <- next (next is overwritten on the next pass).
         std::mem::swap(&mut w_old, &mut w);
         std::mem::swap(&mut w, &mut next);
-        let curvature = |i: usize| (at(&w, i as isize - 1) - 2.0 * w[i] + at(&w, i as isize + 1)) / (H * H);
+        let g1 = 2.0 * w[0] - w[1];
+        let curvature = |i: usize| {
+            let left = if i == 0 { g1 } else { w[i - 1] };
+            (left - 2.0 * w[i] + w[i + 1]) / (H * H)
+        };
         let (mut k_max, mut i_max) = (0.0f64, 0usize);
         for i in 1..n {
             let k = curvature(i).abs();
@@ -90,10 +98,8 @@ pub fn failure(rate: f64) -> BeamFailure {
                 i_max = i;
             }
         }
-        if k_max >= STATIC_CURVATURE || t > t_end {
-            // Shear at the edge: w''' = (-3 k0 + 4 k1 - k2) / (2 h), k0 = 0.
-            let load = (4.0 * curvature(1) - curvature(2)) / (2.0 * H);
-            return BeamFailure { rate, load_ratio: load / STATIC_LOAD, distance_ratio: i_max as f64 * H / STATIC_CRACK_DISTANCE };
+        if k_max >= STATIC_CURVATURE || t > 50.0 / rate.max(1e-3) {
+            return BeamFailure { rate, load_ratio: rate * t, distance_ratio: i_max as f64 * H / STATIC_CRACK_DISTANCE };
         }
     }
 }
