@@ -281,6 +281,8 @@ mod tests {
         let mut case = Case::default();
         case.ship.hull_file = Some(PathBuf::from("hull.stl"));
         case.fe.material.density = Some(910.0);
+        case.fe.sheet.length = Some(50.0);
+        case.fe.sheet.width = Some(80.0);
         let table = toml::Table::try_from(case).expect("the case serializes");
         let mut stack = vec![(String::new(), &table)];
         while let Some((prefix, table)) = stack.pop() {

@@ -162,6 +162,8 @@ pub struct Fe {
     pub material: FeMaterial,
     pub plate: PlateScenario,
     pub cone: ConeScenario,
+    pub sheet: SheetScenario,
+    pub ship: ShipScenario,
     pub contact: ContactSettings,
     /// Largest relative energy-balance error before the run stops with a diagnosis, -.
     pub max_energy_error: f64,
@@ -180,6 +182,8 @@ impl Default for Fe {
             material: FeMaterial::default(),
             plate: PlateScenario::default(),
             cone: ConeScenario::default(),
+            sheet: SheetScenario::default(),
+            ship: ShipScenario::default(),
             contact: ContactSettings::default(),
             max_energy_error: 0.05,
         }
@@ -197,6 +201,9 @@ pub enum Scenario {
     Block,
     /// Ice cone crushed by a rigid plate: the ISO 19906 pressure-area check (see `ConeScenario`).
     Cone,
+    /// A rigid hull towed into a floating ice sheet, level or with an open channel (see
+    /// `SheetScenario`, `ShipScenario`).
+    Ship,
 }
 
 /// What happens to a failed element.
@@ -370,6 +377,58 @@ pub struct ConeScenario {
 impl Default for ConeScenario {
     fn default() -> Self {
         Self { radius: 5.0, height: 5.0, gap: 0.001, speed: 10.0, plate_size: 10.0 }
+    }
+}
+
+/// The ice sheet of the `ship` scenario: level ice (`channel.width_ratio` = 0) or intact ice on
+/// both sides of a straight open channel, its near edge at x = 0, extending to x = `length`.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct SheetScenario {
+    /// Sheet length along x from the ice edge, m; `None` = the stem's path v T plus two
+    /// characteristic lengths (`fe::scenario::sheet_extent`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length: Option<f64>,
+    /// Sheet width along y, m (channel included); `None` = the ship breadth plus two
+    /// characteristic lengths on each side.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub width: Option<f64>,
+    /// Distance from the ice edge to the foremost hull point in the ice's depth band at t = 0, m.
+    pub bow_gap: f64,
+    /// Far end and outer sides of the sheet: fixed in the horizontal plane, or free.
+    pub far_edges: FarEdges,
+}
+
+impl Default for SheetScenario {
+    fn default() -> Self {
+        Self { length: None, width: None, bow_gap: 0.05, far_edges: FarEdges::default() }
+    }
+}
+
+/// Boundary condition on the far end and the outer sides of the ice sheet.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum FarEdges {
+    /// x and y fixed, z free: the surrounding sheet restrains the edge in its plane and the
+    /// edge still floats.
+    #[default]
+    Fixed,
+    /// No support: a floe of the sheet's size.
+    Free,
+}
+
+/// The rigid hull of the `ship` scenario (`ship.hull_file` or the parametric MT Uikku).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ShipScenario {
+    /// Draught of the keel below the water level, m (seed 002 Table 1: Uikku tested at its
+    /// design draught 9.5 m).
+    pub draught: f64,
+}
+
+impl Default for ShipScenario {
+    fn default() -> Self {
+        Self { draught: 9.5 }
     }
 }
 

@@ -24,6 +24,28 @@ pub(crate) fn validate(case: &Case, base_dir: &Path, origins: &Origins) -> Resul
     if case.fe.scenario == Scenario::Cone {
         cone_fits(&c, &case.fe)?;
     }
+    if case.fe.scenario == Scenario::Ship {
+        sheet_fits(&c, &case.fe)?;
+    }
+    Ok(())
+}
+
+/// The ship scenario's sheet bends: at least two layers through the thickness (one brick
+/// through the depth has no bending strain at its centre point), and at least two elements
+/// along a given sheet length and width.
+fn sheet_fits(c: &Checker, fe: &Fe) -> Result<(), CaseError> {
+    if fe.layers < 2 {
+        let message = format!("fe.layers = {}: must be >= 2 for fe.scenario = \"ship\" (the sheet must bend)", fe.layers);
+        return Err(c.cross_error("fe.layers", "fe.scenario", message));
+    }
+    for (key, side) in [("fe.sheet.length", fe.sheet.length), ("fe.sheet.width", fe.sheet.width)] {
+        if let Some(side) = side {
+            if side < 2.0 * fe.element_size {
+                let message = format!("{key} = {}: must be >= 2 fe.element_size = {} m", num(side), num(2.0 * fe.element_size));
+                return Err(c.cross_error(key, "fe.element_size", message));
+            }
+        }
+    }
     Ok(())
 }
 
@@ -150,6 +172,8 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("fe.cone.gap", fe.cone.gap, Ge(0.0), Hi::Any, "m"),
         ("fe.cone.speed", fe.cone.speed, Ge(0.0), Hi::Any, "m/s"),
         ("fe.cone.plate_size", fe.cone.plate_size, Gt(0.0), Hi::Any, "m"),
+        ("fe.sheet.bow_gap", fe.sheet.bow_gap, Ge(0.0), Hi::Any, "m"),
+        ("fe.ship.draught", fe.ship.draught, Gt(0.0), Le(50.0), "m"),
         // sqrt(f) < 2 keeps a node on its penalty spring stable; 1 is already stiff.
         ("fe.contact.penalty_factor", fe.contact.penalty_factor, Gt(0.0), Le(1.0), ""),
         ("fe.contact.decay", fe.contact.decay, Ge(0.0), Hi::Any, "s/m"),
@@ -158,6 +182,11 @@ fn ranges(case: &Case) -> Vec<Range> {
     for (key, mu) in [("fe.contact.static_friction", fe.contact.static_friction), ("fe.contact.dynamic_friction", fe.contact.dynamic_friction)] {
         if let Some(mu) = mu {
             list.push((key, mu, Ge(0.0), Le(1.0), ""));
+        }
+    }
+    for (key, side) in [("fe.sheet.length", fe.sheet.length), ("fe.sheet.width", fe.sheet.width)] {
+        if let Some(side) = side {
+            list.push((key, side, Gt(0.0), Le(1e4), "m"));
         }
     }
     if let Some(density) = m.density {

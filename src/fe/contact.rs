@@ -64,6 +64,8 @@ pub struct NodeContact {
     pub force: Vec3,
     pub normal_force: f64,
     pub depth: f64,
+    /// Closest point of the body surface, in the body frame.
+    pub surface_point: Vec3,
 }
 
 /// Everything a contact node needs, gathered by the solver.
@@ -107,7 +109,7 @@ pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tan
                         let nrm = body.surface.triangle(tri).normal().unwrap_or(Vector::Z);
                         [nrm.x, nrm.y, nrm.z]
                     };
-                    (n, Some((depth, body.to_world_vector(local_normal))))
+                    (n, Some((depth, body.to_world_vector(local_normal), [proj.point.x, proj.point.y, proj.point.z])))
                 }
                 _ => (n, None),
             }
@@ -119,7 +121,9 @@ pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tan
                 tangential[n] = [0.0; 3];
                 NodeContact::default()
             }
-            Some((depth, normal)) => node_force(c, body, inp, n, depth, normal, &mut tangential[n]),
+            Some((depth, normal, surface_point)) => {
+                NodeContact { surface_point, ..node_force(c, body, inp, n, depth, normal, &mut tangential[n]) }
+            }
         })
         .collect()
 }
@@ -143,7 +147,7 @@ fn node_force(c: &RigidContact, body: &RigidBody, inp: &ContactInput, n: usize, 
         trial = trial.map(|a| a * limit / mag);
     }
     *ft = trial;
-    NodeContact { force: add(normal.map(|a| a * fn_mag), trial), normal_force: fn_mag, depth }
+    NodeContact { force: add(normal.map(|a| a * fn_mag), trial), normal_force: fn_mag, depth, surface_point: [0.0; 3] }
 }
 
 /// Barycentric band of the rigid-vertex test: 1e-3 of the triangle, so that a vertex on the

@@ -155,6 +155,14 @@ impl Mesh {
             .collect()
     }
 
+    /// Appends the nodes and bricks of `other`, renumbered after this mesh's (no nodes are
+    /// merged: the two bodies stay apart). Node and element sets of `other` are not carried.
+    pub fn append(&mut self, other: &Mesh) {
+        let offset = self.coords.len() as u32;
+        self.coords.extend_from_slice(&other.coords);
+        self.hexes.extend(other.hexes.iter().map(|h| h.map(|n| n + offset)));
+    }
+
     /// Nodes whose coordinates satisfy `pred`.
     pub fn nodes_where(&self, pred: impl Fn(&[f64; 3]) -> bool) -> Vec<u32> {
         (0..self.coords.len() as u32).filter(|&i| pred(&self.coords[i as usize])).collect()

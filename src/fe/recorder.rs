@@ -45,6 +45,11 @@ impl Recorder {
             }
             columns.push(format!("{}_contact_area", body.name));
             columns.push(format!("{}_contact_nodes", body.name));
+            if body.bow_from_x.is_some() {
+                for c in ["x", "y", "z"] {
+                    columns.push(format!("{}_bow_force_{c}", body.name));
+                }
+            }
         }
         let mut root = Group::default();
         let case = root.group_mut("case");
@@ -82,6 +87,9 @@ impl Recorder {
             self.rows.extend_from_slice(&body.position);
             self.rows.push(sim.contact_area[b]);
             self.rows.push(sim.contact_nodes_in_contact[b] as f64);
+            if body.bow_from_x.is_some() {
+                self.rows.extend_from_slice(&body.bow_force);
+            }
         }
     }
 

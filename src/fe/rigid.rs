@@ -39,6 +39,10 @@ pub struct RigidBody {
     /// the last step, N and N m.
     pub force: Vec3,
     pub moment: Vec3,
+    /// Body-frame x from which the surface counts as the bow (`None`: no split), and the part
+    /// of `force` that acted there (contact points at x >= `bow_from_x`), N.
+    pub bow_from_x: Option<f64>,
+    pub bow_force: Vec3,
 }
 
 impl std::fmt::Debug for RigidBody {
@@ -67,6 +71,8 @@ impl RigidBody {
             angular_velocity: [0.0; 3],
             force: [0.0; 3],
             moment: [0.0; 3],
+            bow_from_x: None,
+            bow_force: [0.0; 3],
         })
     }
 
@@ -97,6 +103,11 @@ impl RigidBody {
     pub fn to_world_vector(&self, v: Vec3) -> Vec3 {
         let r = &self.rotation;
         [0, 1, 2].map(|i| dot(r[i], v))
+    }
+
+    /// Whether a body-frame point lies on the bow part of the surface (`bow_from_x`).
+    pub fn on_bow(&self, local: Vec3) -> bool {
+        self.bow_from_x.is_some_and(|x| local[0] >= x)
     }
 
     /// Velocity of the body at world point x.

@@ -55,7 +55,7 @@ impl From<crate::io::IoError> for RunError {
 pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_json::Value, RunError> {
     let case = &loaded.case;
     let wall = Instant::now();
-    let setup = scenario::build(case).map_err(|e| RunError::Setup(e.to_string()))?;
+    let setup = scenario::build(case, loaded.hull_path().as_deref()).map_err(|e| RunError::Setup(e.to_string()))?;
     let threads = case.run.threads;
     let mut sim = Simulation::new(setup.model, threads).map_err(|e| RunError::Setup(e.to_string()))?;
     for (body, contact) in setup.bodies {
@@ -143,7 +143,7 @@ fn summary(
     let push = rec.column("reaction_pushed_z").unwrap_or_default();
     let push_max = push.iter().map(|f| -f).fold(0.0f64, f64::max);
     let pressure_area = sim.rigid_bodies.first().and_then(|b| body_pressure_area(rec, &b.name, b.velocity)).map(|p| p.to_json());
-    json!({
+    let mut summary = json!({
         "mode": "fe",
         "title": loaded.case.title,
         "case_file": loaded.source_name,
@@ -181,7 +181,48 @@ fn summary(
         "hourglass_to_internal": if e.internal > 0.0 { e.hourglass / e.internal } else { 0.0 },
         "push_force_max_N": push_max,
         "pressure_area": pressure_area,
-    })
+    });
+    if loaded.case.fe.scenario == crate::case::Scenario::Ship {
+        if let Some(r) = ice_resistance(rec, crate::fe::scenario::HULL) {
+            for (k, v) in r {
+                summary[k] = v;
+            }
+        }
+    }
+    summary
+}
+
+/// Ice resistance of the towed hull from the time history: R = -F_x, the longitudinal ice force
+/// on the hull that the tow must supply (positive opposing the motion along +x), split into the
+/// bow (contact points forward of the fore shoulder: breaking) and the rest of the hull (the
+/// parallel midbody and aft body: clearing and submersion). Statistics are time-weighted (each
+/// history row stands for the time since the previous one) over the steady window: the second
+/// half of the time after the first contact, [t_c + (t_end - t_c)/2, t_end]. Seed 002 and the
+/// Aalto tests average over many icebreaking cycles; a short run's window holds few of them.
+fn ice_resistance(rec: &Recorder, name: &str) -> Option<Vec<(&'static str, serde_json::Value)>> {
+    let col = |q: &str| rec.column(&format!("{name}_{q}"));
+    let (t, fx, bow_x, area) = (rec.column("time")?, col("force_x")?, col("bow_force_x")?, col("contact_area")?);
+    let first = (0..t.len()).find(|&k| area[k] > 0.0)?;
+    let (t_c, t_end) = (t[first], *t.last()?);
+    let t0 = t_c + 0.5 * (t_end - t_c);
+    let rows: Vec<(f64, f64, f64)> = (1..t.len()).filter(|&k| t[k] > t0).map(|k| (t[k] - t[k - 1].max(t0), -fx[k], -bow_x[k])).collect();
+    let span: f64 = rows.iter().map(|r| r.0).sum();
+    if !(span > 0.0) {
+        return None;
+    }
+    let mean = |f: &dyn Fn(&(f64, f64, f64)) -> f64| rows.iter().map(|r| r.0 * f(r)).sum::<f64>() / span;
+    let r_mean = mean(&|r| r.1);
+    let r_std = mean(&|r| (r.1 - r_mean).powi(2)).sqrt();
+    let bow_mean = mean(&|r| r.2);
+    Some(vec![
+        ("first_contact_s", t_c.into()),
+        ("ice_resistance_window_s", json!([t0, t_end])),
+        ("ice_resistance_mean_N", r_mean.into()),
+        ("ice_resistance_std_N", r_std.into()),
+        ("ice_resistance_max_N", rows.iter().map(|r| r.1).fold(f64::NEG_INFINITY, f64::max).into()),
+        ("ice_resistance_bow_mean_N", bow_mean.into()),
+        ("ice_resistance_rest_mean_N", (r_mean - bow_mean).into()),
+    ])
 }
 
 /// Pressure-area samples of a body from the time history: penetration counted from the first

@@ -11,8 +11,13 @@
 //! mesh of `fe.element_size` cubes with their diagonal on the cone axis, base nodes fixed) crushed by a rigid square plate that
 //! starts `gap` above the tip and moves down the axis at `speed`, with eroding penalty contact
 //! (`fe.contact`). No water.
+//! `ship`: a rigid hull (`ship.hull_file`, else the parametric MT Uikku) towed at `ship.speed`
+//! into a floating ice sheet (level ice, or an open channel of width gamma B), with eroding
+//! hull-ice contact and ice-ice self-contact; see `ship` and docs/fe-model.md "Ship in ice".
 
-use crate::case::{Case, Erosion, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
+use std::path::Path;
+
+use crate::case::{Case, Erosion, FarEdges, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure};
@@ -65,10 +70,13 @@ pub struct Setup {
     pub bodies: Vec<(RigidBody, RigidContact)>,
 }
 
-pub fn build(case: &Case) -> Result<Setup, MeshError> {
+/// Builds the case's scenario; `hull_path` is `ship.hull_file` resolved against the case
+/// file's directory (`LoadedCase::hull_path`), used by the `ship` scenario.
+pub fn build(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
     match case.fe.scenario {
         Scenario::PlateBending | Scenario::Block => Ok(Setup { model: plate_or_block(case)?, bodies: Vec::new() }),
         Scenario::Cone => cone(case),
+        Scenario::Ship => ship(case, hull_path),
     }
 }
 
@@ -172,4 +180,143 @@ fn ice_model(case: &Case, mesh: Mesh) -> Model {
         gravity: [0.0, 0.0, -case.run.gravity],
         ..Model::new(mesh, material(case), case.ice_density_fe(), kernel(case))
     }
+}
+
+/// Name of the hull body in the `ship` scenario (its time-history columns are `hull_*`).
+pub const HULL: &str = "hull";
+
+/// Characteristic length of the floating sheet, l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4)
+/// (models.md 3; Hetenyi 1946), m, with the FE ice's own E and nu (`FeMaterial`): the length
+/// over which an edge load bends the sheet (its deflection decays as exp(-x / (sqrt 2 l_c))).
+pub fn characteristic_length(case: &Case) -> f64 {
+    let m = &case.fe.material;
+    let (e, nu, h) = (m.youngs_modulus(), m.poisson_ratio(), case.ice.thickness);
+    (e * h.powi(3) / (12.0 * (1.0 - nu * nu) * case.water.density * case.run.gravity)).powf(0.25)
+}
+
+/// Length (along x, from the ice edge) and width of the ice sheet, m. Defaults (docs/fe-model.md
+/// "Ship in ice"): the stem's path bow_gap + v T plus 2 l_c of intact ice ahead of the final stem
+/// position, and the ship breadth plus 2 l_c on each side, so that the fixed far edges are at
+/// least 2 l_c from every load (there the bending field is below exp(-sqrt 2) = 24 % of its
+/// peak and falling). Seed 002 modelled 4 L x 2 B of water for 80 s at up to 1 m/s: the ice
+/// only needs to cover the hull's path in the simulated time.
+pub fn sheet_extent(case: &Case, breadth: f64) -> (f64, f64) {
+    let sheet = &case.fe.sheet;
+    let lc = characteristic_length(case);
+    let path = sheet.bow_gap + case.ship.speed * case.run.end_time;
+    (sheet.length.unwrap_or(path + 2.0 * lc), sheet.width.unwrap_or(breadth + 4.0 * lc))
+}
+
+/// The rigid hull of the `ship` scenario in its own frame: `ship.hull_file`, else the parametric
+/// MT Uikku (`HullParticulars::uikku()`, default resolution, about 30,000 triangles).
+pub fn hull_surface(hull_path: Option<&Path>) -> Result<crate::hull::TriSurface, MeshError> {
+    let surface = match hull_path {
+        Some(path) => crate::hull::import(path),
+        None => crate::hull::generate(&crate::hull::HullParticulars::uikku(), crate::hull::HullResolution::default()),
+    };
+    surface.map_err(|e| MeshError(format!("hull: {e}")))
+}
+
+/// The foremost x of a closed surface within the band z_lo <= z <= z_hi: every triangle edge
+/// clipped to the band (the surface between vertex rows is linear along its edges, and a
+/// triangle's extreme x in a band lies on an edge).
+pub fn foremost_x_in_band(surface: &crate::hull::TriSurface, z_lo: f64, z_hi: f64) -> Option<f64> {
+    let v = surface.vertices();
+    let mut best: Option<f64> = None;
+    for t in surface.triangles() {
+        for k in 0..3 {
+            let (a, b) = (v[t[k] as usize], v[t[(k + 1) % 3] as usize]);
+            let (s0, s1) = if a[2] == b[2] {
+                if a[2] < z_lo || a[2] > z_hi { continue } else { (0.0, 1.0) }
+            } else {
+                let (ta, tb) = ((z_lo - a[2]) / (b[2] - a[2]), (z_hi - a[2]) / (b[2] - a[2]));
+                (ta.min(tb).max(0.0), ta.max(tb).min(1.0))
+            };
+            if s0 > s1 {
+                continue;
+            }
+            for s in [s0, s1] {
+                let x = a[0] + s * (b[0] - a[0]);
+                best = Some(best.map_or(x, |m| m.max(x)));
+            }
+        }
+    }
+    best
+}
+
+/// x of the fore shoulder: the foremost vertex at the full half-breadth (|y| within 1e-3 of its
+/// maximum). For the parametric hulls it is the forward end of the parallel midbody; forward of
+/// it lies the bow, which breaks the ice; aft of it the ice is only pushed aside and under.
+pub fn fore_shoulder_x(surface: &crate::hull::TriSurface) -> f64 {
+    let b = surface.vertices().iter().map(|p| p[1].abs()).fold(0.0, f64::max);
+    surface.vertices().iter().filter(|p| p[1].abs() >= (1.0 - 1e-3) * b).map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Ship in ice (seed 002 sections 3-4): a floating ice sheet of 8-node bricks, `fe.element_size`
+/// in plane and `fe.layers` through `ice.thickness`, at its equilibrium draught rho_i h / rho_w on
+/// the buoyancy foundation with gravity; its near edge at x = 0, its far end at x = length, y
+/// centred on the ship's path. Level ice (`channel.width_ratio` = 0) or two intact halves beside
+/// an open channel of width gamma B (seed 002 eq. 1; no broken ice in the channel, as in the
+/// seed). The far end and the outer sides are fixed in x and y (`fe.sheet.far_edges`); the ice
+/// edge and the channel edges are free. The hull, keel `fe.ship.draught` below the water level,
+/// centred on y = 0, starts with its foremost point in the ice's depth band `fe.sheet.bow_gap`
+/// before the ice edge and is towed at `ship.speed` along +x (prescribed motion, seed 002
+/// *BOUNDARY_PRESET_MOTION_RIGID). The whole closed hull is the contact surface (its inside test
+/// needs a closed surface; the contact search only visits ice nodes inside the hull's bounding
+/// box and hull vertices inside the ice's, so the parts away from the ice cost little).
+fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
+    let surface = hull_surface(hull_path)?;
+    let (lo, hi) = surface.bounds();
+    let breadth = hi[1] - lo[1];
+    let (h, es) = (case.ice.thickness, case.fe.element_size);
+    let z_bottom = case.water.level - case.ice_density_fe() / case.water.density * h;
+    let (length, width) = sheet_extent(case, breadth);
+    if !(length.is_finite() && width.is_finite()) {
+        return Err(MeshError("ice sheet: no characteristic length without gravity; give fe.sheet.length and fe.sheet.width".into()));
+    }
+    let channel = case.channel.width_ratio * breadth;
+    let side = 0.5 * (width - channel);
+    if side < es {
+        return Err(MeshError(format!(
+            "ice sheet: width {width:.2} m leaves {side:.2} m of ice beside the {channel:.2} m channel, less than one element ({es} m)"
+        )));
+    }
+    let nx = divisions(length, es);
+    let mut mesh = if channel == 0.0 {
+        block([0.0, -0.5 * width, z_bottom], [length, width, h], [nx, divisions(width, es), case.fe.layers])?
+    } else {
+        let n = [nx, divisions(side, es), case.fe.layers];
+        let mut m = block([0.0, -0.5 * width, z_bottom], [length, side, h], n)?;
+        m.append(&block([0.0, 0.5 * channel, z_bottom], [length, side, h], n)?);
+        m
+    };
+    let tol = 1e-6 * es;
+    let mut velocity_bcs = Vec::new();
+    if case.fe.sheet.far_edges == FarEdges::Fixed {
+        let edges = mesh.nodes_where(|p| (p[0] - length).abs() < tol || (p[1].abs() - 0.5 * width).abs() < tol);
+        mesh.node_sets.insert("far_edges".into(), edges.clone());
+        velocity_bcs.push(VelocityBc { name: "far_edges".into(), nodes: edges, components: [true, true, false], velocity: [0.0; 3], ramp_time: 0.0 });
+    }
+    // World z -> hull frame: the keel (lowest point) sits fe.ship.draught below the water level.
+    let to_hull = case.fe.ship.draught + lo[2] - case.water.level;
+    let fore = foremost_x_in_band(&surface, z_bottom + to_hull, z_bottom + h + to_hull)
+        .ok_or_else(|| MeshError(format!("hull: no part of the hull at the ice's depth with fe.ship.draught = {}", case.fe.ship.draught)))?;
+    let position = [-case.fe.sheet.bow_gap - fore, 0.0, -to_hull];
+    let mut hull = RigidBody::from_surface(HULL, &surface, position).map_err(|e| MeshError(e.to_string()))?;
+    hull.velocity = [case.ship.speed, 0.0, 0.0];
+    hull.bow_from_x = Some(fore_shoulder_x(&surface));
+    let model = Model {
+        water: Some(Water {
+            density: case.water.density,
+            level: case.water.level,
+            gravity: case.run.gravity,
+            drag_coefficient: case.water.drag_coefficient,
+        }),
+        velocity_bcs,
+        ..ice_model(case, mesh)
+    };
+    // Penetration searched to one layer: a hull point under the sheet is never taken to be
+    // behind its top face.
+    let depth = es.min(h / case.fe.layers as f64);
+    Ok(Setup { model, bodies: vec![(hull, contact(case, depth))] })
 }

@@ -479,7 +479,7 @@ impl Simulation {
                 dt_initial: self.dt_initial,
             };
             let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c]));
-            let (mut force, mut moment, mut count) = ([0.0; 3], [0.0; 3], 0);
+            let (mut force, mut moment, mut bow, mut count) = ([0.0; 3], [0.0; 3], [0.0; 3], 0);
             for (&n, nc) in self.contact_nodes.iter().zip(&result) {
                 let n = n as usize;
                 self.in_contact[n] = nc.depth > 0.0;
@@ -489,12 +489,18 @@ impl Simulation {
                     self.f_ext[n] = hex8::add(self.f_ext[n], nc.force);
                     force = hex8::sub(force, nc.force);
                     moment = hex8::sub(moment, hex8::cross(hex8::sub(self.x[n], body.position), nc.force));
+                    if body.on_bow(nc.surface_point) {
+                        bow = hex8::sub(bow, nc.force);
+                    }
                 }
             }
             // Rigid vertices that entered the ice between its nodes.
             let vertex_hits = self.pool.install(|| contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.x, &self.mass, self.dt_initial));
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
+                if body.on_bow(body.to_local(vc.vertex)) {
+                    bow = hex8::add(bow, vc.force);
+                }
                 moment = hex8::add(moment, hex8::cross(hex8::sub(vc.vertex, body.position), vc.force));
                 for (k, &m) in vc.face_nodes.iter().enumerate() {
                     let share = vc.force.map(|a| -a * vc.weights[k]);
@@ -517,6 +523,7 @@ impl Simulation {
             let body = &mut self.rigid_bodies[c];
             body.force = force;
             body.moment = moment;
+            body.bow_force = bow;
             self.contact_area[c] = area;
             self.contact_nodes_in_contact[c] = count;
         }
