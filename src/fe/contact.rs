@@ -17,6 +17,16 @@
 //!   exterior face area and V its share of the element volume.
 //! Friction: Coulomb with mu = mu_d + (mu_s - mu_d) exp(-c |v_t|) (LS-DYNA FS, FD, DC), by an
 //! elastic predictor with the normal penalty stiffness and a return to mu |f_n|.
+//!
+//! Revealed penetrations: a node (or rigid vertex) that approaches a surface enters it by at
+//! most its normal approach speed times dt in the step it is first found inside. Deeper first
+//! penetrations are revealed, not made: erosion exposed a node, or a face, that the rigid body
+//! had already passed (its edges between vertices cut through ice faces undetected). Pushing
+//! that depth out at once with f = k d releases 1/2 k d^2 into one node (with k = f m/dt0^2, a
+//! 1 cm revealed depth gives the node about 60 m/s), so the contact keeps the revealed part as
+//! a reference depth d_ref = d_first - v_approach dt and pushes with k (d - d_ref)+; d_ref
+//! follows the depth down when the node moves out, and is dropped when contact ends (the idea
+//! of LS-DYNA's IGNORE = 1 for initial penetrations, applied to penetrations revealed later).
 
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
@@ -83,9 +93,22 @@ pub struct ContactInput<'a> {
     pub dt_initial: f64,
 }
 
+/// The depth that pushes: `depth` less the revealed reference depth (module header). `reference`
+/// is the state of one node or vertex (`None`: not in contact in the previous step); `approach`
+/// the depth it can have made in this step (normal approach speed times dt).
+fn pushing_depth(reference: &mut Option<f64>, depth: f64, approach: f64) -> f64 {
+    let d_ref = match *reference {
+        None => (depth - approach).max(0.0),
+        Some(r) => r.min(depth),
+    };
+    *reference = Some(d_ref);
+    depth - d_ref
+}
+
 /// Contact forces on the candidate nodes of one interface. `tangential` holds the friction
-/// state (elastic tangential force) per node and is updated. Returns one entry per input node.
-pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3]) -> Vec<NodeContact> {
+/// state (elastic tangential force) per node and `reference` the revealed depth (module header);
+/// both are updated. Returns one entry per input node.
+pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3], reference: &mut [Option<f64>]) -> Vec<NodeContact> {
     let (lo, hi) = body.world_aabb(c.search_depth);
     let inside_box = |p: &Vec3| (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d]);
     inp.nodes
@@ -119,10 +142,14 @@ pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tan
         .map(|(n, hit)| match hit {
             None => {
                 tangential[n] = [0.0; 3];
+                reference[n] = None;
                 NodeContact::default()
             }
             Some((depth, normal, surface_point)) => {
-                NodeContact { surface_point, ..node_force(c, body, inp, n, depth, normal, &mut tangential[n]) }
+                // The node moves into the body at -(v_rel . n), n pointing out of the body.
+                let approach = (-dot(sub(inp.v[n], body.velocity_at(inp.x[n])), normal)).max(0.0) * inp.dt;
+                let pushing = pushing_depth(&mut reference[n], depth, approach);
+                NodeContact { depth, surface_point, ..node_force(c, body, inp, n, pushing, normal, &mut tangential[n]) }
             }
         })
         .collect()
@@ -169,13 +196,17 @@ pub struct VertexContact {
 /// they cannot cut through. Same penalty and depth as the node-to-surface pass, k = f m / dt0^2
 /// with m the face's mass at the projection; frictionless (the node pass carries friction).
 /// Candidate faces come from a spatial hash of the ice surface built for the step.
+#[allow(clippy::too_many_arguments)]
 pub fn rigid_vertices_on_faces(
     c: &RigidContact,
     body: &RigidBody,
     faces: &[crate::fe::mesh::Face],
     x: &[Vec3],
+    v: &[Vec3],
     mass: &[f64],
+    dt: f64,
     dt_initial: f64,
+    reference: &mut [Option<f64>],
 ) -> Vec<VertexContact> {
     let depth = c.search_depth;
     // Broad phase: the vertices inside the ice surface's bounding box.
@@ -190,22 +221,22 @@ pub fn rigid_vertices_on_faces(
     }
     let (blo, bhi) = body.world_aabb(0.0);
     if (0..3).any(|d| bhi[d] < lo[d] || blo[d] > hi[d]) {
+        reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
     }
-    let vertices: Vec<Vec3> = body
+    let vertices: Vec<(usize, Vec3)> = body
         .surface
         .vertices()
         .iter()
         .map(|p| add(body.position, body.to_world_vector([p.x, p.y, p.z])))
-        .filter(|w| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
+        .enumerate()
+        .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
         .collect();
-    if vertices.is_empty() {
-        return Vec::new();
-    }
-    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len());
-    vertices
+    let mut hit = vec![false; reference.len()];
+    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len().max(1));
+    let found: Vec<(usize, Vec3, f64, [u32; 3], [f64; 3], Vec3)> = vertices
         .par_iter()
-        .filter_map(|&w| {
+        .filter_map(|&(i, w)| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
             for f in grid.near(w) {
                 let q = faces[f as usize].nodes;
@@ -217,13 +248,29 @@ pub fn rigid_vertices_on_faces(
                     }
                 }
             }
-            best.map(|(d, tri, wts, normal)| {
-                let m_face: f64 = (0..3).map(|k| wts[k] * mass[tri[k] as usize]).sum();
-                let k = match c.stiffness {
-                    PenaltyStiffness::Mass(f) | PenaltyStiffness::Geometric(f) => f * m_face / (dt_initial * dt_initial),
-                };
-                VertexContact { vertex: w, face_nodes: tri, weights: wts, force: normal.map(|a| a * k * d) }
-            })
+            best.map(|(d, tri, wts, normal)| (i, w, d, tri, wts, normal))
         })
-        .collect()
+        .collect();
+    // In vertex order (the parallel collect keeps it): deterministic for any thread count.
+    let contacts = found
+        .into_iter()
+        .map(|(i, w, d, tri, wts, normal)| {
+            hit[i] = true;
+            let m_face: f64 = (0..3).map(|k| wts[k] * mass[tri[k] as usize]).sum();
+            let v_face = (0..3).fold([0.0; 3], |acc, k| add(acc, v[tri[k] as usize].map(|a| a * wts[k])));
+            // The vertex moves into the ice at -(v_vertex - v_face) . n, n the face's outward normal.
+            let approach = (-dot(sub(body.velocity_at(w), v_face), normal)).max(0.0) * dt;
+            let pushing = pushing_depth(&mut reference[i], d, approach);
+            let k = match c.stiffness {
+                PenaltyStiffness::Mass(f) | PenaltyStiffness::Geometric(f) => f * m_face / (dt_initial * dt_initial),
+            };
+            VertexContact { vertex: w, face_nodes: tri, weights: wts, force: normal.map(|a| a * k * pushing) }
+        })
+        .collect();
+    for (r, h) in reference.iter_mut().zip(&hit) {
+        if !h {
+            *r = None;
+        }
+    }
+    contacts
 }

@@ -116,6 +116,10 @@ pub struct Simulation {
     node_area: Vec<f64>,
     node_volume: Vec<f64>,
     tangential: Vec<Vec<Vec3>>,
+    /// Per body: revealed penetration depth of each ice node and of each body vertex
+    /// (`contact` module header; `None` = not in contact in the previous step).
+    node_reference: Vec<Vec<Option<f64>>>,
+    vertex_reference: Vec<Vec<Option<f64>>>,
     f_contact: Vec<Vec3>,
     f_contact_old: Vec<Vec3>,
     in_contact: Vec<bool>,
@@ -217,6 +221,8 @@ impl Simulation {
             node_area: vec![0.0; n_nodes],
             node_volume: vec![0.0; n_nodes],
             tangential: Vec::new(),
+            node_reference: Vec::new(),
+            vertex_reference: Vec::new(),
             f_contact: vec![[0.0; 3]; n_nodes],
             f_contact_old: vec![[0.0; 3]; n_nodes],
             in_contact: vec![false; n_nodes],
@@ -257,11 +263,14 @@ impl Simulation {
     /// Adds a rigid body and the ice's penalty contact with it (`contact.body` is set here).
     pub fn add_rigid_body(&mut self, body: RigidBody, mut contact: RigidContact) {
         contact.body = self.rigid_bodies.len();
+        let body_vertices = body.surface.vertices().len();
         self.rigid_bodies.push(body);
         self.contacts.push(contact);
         self.contact_area.push(0.0);
         self.contact_nodes_in_contact.push(0);
         self.tangential.push(vec![[0.0; 3]; self.x.len()]);
+        self.node_reference.push(vec![None; self.x.len()]);
+        self.vertex_reference.push(vec![None; body_vertices]);
     }
 
     /// Whether any contact (rigid bodies or ice-ice) is active.
@@ -478,7 +487,7 @@ impl Simulation {
                 dt,
                 dt_initial: self.dt_initial,
             };
-            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c]));
+            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c]));
             let (mut force, mut moment, mut bow, mut count) = ([0.0; 3], [0.0; 3], [0.0; 3], 0);
             for (&n, nc) in self.contact_nodes.iter().zip(&result) {
                 let n = n as usize;
@@ -495,7 +504,9 @@ impl Simulation {
                 }
             }
             // Rigid vertices that entered the ice between its nodes.
-            let vertex_hits = self.pool.install(|| contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.x, &self.mass, self.dt_initial));
+            let vertex_hits = self.pool.install(|| {
+                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.x, &self.v, &self.mass, dt, self.dt_initial, &mut self.vertex_reference[c])
+            });
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
                 if body.on_bow(body.to_local(vc.vertex)) {
