@@ -22,6 +22,7 @@ use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure};
 use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError, VoxelGrid};
+use crate::fe::hex8::Vec3;
 use crate::fe::rigid::RigidBody;
 use crate::fe::self_contact::SelfContactParams;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
@@ -217,27 +218,37 @@ pub fn hull_surface(hull_path: Option<&Path>) -> Result<crate::hull::TriSurface,
     surface.map_err(|e| MeshError(format!("hull: {e}")))
 }
 
-/// The foremost x of a closed surface within the band z_lo <= z <= z_hi: every triangle edge
-/// clipped to the band (the surface between vertex rows is linear along its edges, and a
-/// triangle's extreme x in a band lies on an edge).
-pub fn foremost_x_in_band(surface: &crate::hull::TriSurface, z_lo: f64, z_hi: f64) -> Option<f64> {
+/// The foremost x of a closed surface within the band z_lo <= z <= z_hi and outside the open
+/// channel, |y| >= y_min: each triangle clipped (Sutherland-Hodgman) to the half-spaces of
+/// that region, once for each side of the channel; a linear function's maximum over a convex
+/// polygon is at one of its corners.
+pub fn foremost_x_in_band(surface: &crate::hull::TriSurface, z_lo: f64, z_hi: f64, y_min: f64) -> Option<f64> {
+    // Keep the part of `poly` where sign * p[axis] >= sign * bound.
+    fn clip(poly: Vec<Vec3>, axis: usize, sign: f64, bound: f64) -> Vec<Vec3> {
+        let inside = |p: &Vec3| sign * p[axis] >= sign * bound;
+        let mut out = Vec::with_capacity(poly.len() + 2);
+        for k in 0..poly.len() {
+            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+            if inside(&a) {
+                out.push(a);
+            }
+            if inside(&a) != inside(&b) {
+                let s = (bound - a[axis]) / (b[axis] - a[axis]);
+                out.push(std::array::from_fn(|d| a[d] + s * (b[d] - a[d])));
+            }
+        }
+        out
+    }
     let v = surface.vertices();
     let mut best: Option<f64> = None;
     for t in surface.triangles() {
-        for k in 0..3 {
-            let (a, b) = (v[t[k] as usize], v[t[(k + 1) % 3] as usize]);
-            let (s0, s1) = if a[2] == b[2] {
-                if a[2] < z_lo || a[2] > z_hi { continue } else { (0.0, 1.0) }
-            } else {
-                let (ta, tb) = ((z_lo - a[2]) / (b[2] - a[2]), (z_hi - a[2]) / (b[2] - a[2]));
-                (ta.min(tb).max(0.0), ta.max(tb).min(1.0))
-            };
-            if s0 > s1 {
-                continue;
+        for side in [1.0, -1.0] {
+            let mut poly: Vec<Vec3> = t.iter().map(|&i| v[i as usize]).collect();
+            for (axis, sign, bound) in [(2, 1.0, z_lo), (2, -1.0, z_hi), (1, side, side * y_min)] {
+                poly = clip(poly, axis, sign, bound);
             }
-            for s in [s0, s1] {
-                let x = a[0] + s * (b[0] - a[0]);
-                best = Some(best.map_or(x, |m| m.max(x)));
+            for p in &poly {
+                best = Some(best.map_or(p[0], |m| m.max(p[0])));
             }
         }
     }
@@ -259,7 +270,8 @@ pub fn fore_shoulder_x(surface: &crate::hull::TriSurface) -> f64 {
 /// an open channel of width gamma B (seed 002 eq. 1; no broken ice in the channel, as in the
 /// seed). The far end and the outer sides are fixed in x and y (`fe.sheet.far_edges`); the ice
 /// edge and the channel edges are free. The hull, keel `fe.ship.draught` below the water level,
-/// centred on y = 0, starts with its foremost point in the ice's depth band `fe.sheet.bow_gap`
+/// centred on y = 0, starts with its foremost point in the ice's depth band and outside the
+/// channel (the first point to meet the ice, seed 002: contact within 1 s) `fe.sheet.bow_gap`
 /// before the ice edge and is towed at `ship.speed` along +x (prescribed motion, seed 002
 /// *BOUNDARY_PRESET_MOTION_RIGID). The whole closed hull is the contact surface (its inside test
 /// needs a closed surface; the contact search only visits ice nodes inside the hull's bounding
@@ -299,8 +311,8 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
     }
     // World z -> hull frame: the keel (lowest point) sits fe.ship.draught below the water level.
     let to_hull = case.fe.ship.draught + lo[2] - case.water.level;
-    let fore = foremost_x_in_band(&surface, z_bottom + to_hull, z_bottom + h + to_hull)
-        .ok_or_else(|| MeshError(format!("hull: no part of the hull at the ice's depth with fe.ship.draught = {}", case.fe.ship.draught)))?;
+    let fore = foremost_x_in_band(&surface, z_bottom + to_hull, z_bottom + h + to_hull, 0.5 * channel)
+        .ok_or_else(|| MeshError(format!("hull: no part of the hull meets the ice (fe.ship.draught = {}, channel {channel:.2} m wide)", case.fe.ship.draught)))?;
     let position = [-case.fe.sheet.bow_gap - fore, 0.0, -to_hull];
     let mut hull = RigidBody::from_surface(HULL, &surface, position).map_err(|e| MeshError(e.to_string()))?;
     hull.velocity = [case.ship.speed, 0.0, 0.0];
