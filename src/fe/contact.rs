@@ -232,8 +232,12 @@ pub fn rigid_vertices_on_faces(
         .enumerate()
         .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
         .collect();
+    if vertices.is_empty() {
+        reference.iter_mut().for_each(|r| *r = None);
+        return Vec::new();
+    }
     let mut hit = vec![false; reference.len()];
-    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len().max(1));
+    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len());
     let found: Vec<(usize, Vec3, f64, [u32; 3], [f64; 3], Vec3)> = vertices
         .par_iter()
         .filter_map(|&(i, w)| {
@@ -273,4 +277,25 @@ pub fn rigid_vertices_on_faces(
         }
     }
     contacts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pushing_depth;
+
+    /// A penetration made in the step is pushed back whole; a deeper first penetration keeps
+    /// its revealed part as the reference, which follows the depth down and is dropped with
+    /// the contact.
+    #[test]
+    fn revealed_penetration_is_not_pushed_back() {
+        let mut r = None;
+        assert_eq!(pushing_depth(&mut r, 1e-4, 2e-4), 1e-4);
+        assert_eq!(r, Some(0.0));
+        let mut r = None;
+        assert!((pushing_depth(&mut r, 0.05, 1e-4) - 1e-4).abs() < 1e-15);
+        assert!((pushing_depth(&mut r, 0.0502, 1e-4) - 3e-4).abs() < 1e-12);
+        assert_eq!(pushing_depth(&mut r, 0.03, 0.0), 0.0);
+        assert_eq!(r, Some(0.03));
+        assert!((pushing_depth(&mut r, 0.031, 0.0) - 1e-3).abs() < 1e-12);
+    }
 }

@@ -332,3 +332,27 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
     let depth = es.min(h / case.fe.layers as f64);
     Ok(Setup { model, bodies: vec![(hull, contact(case, depth))] })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A wedge bow: the foremost point of the band is where its raked stem crosses the top of
+    /// the band, and outside a channel where the flared side reaches the channel edge.
+    #[test]
+    fn foremost_point_of_a_raked_wedge() {
+        // Stem line from (10, 0, 0) to (12, 0, 2); sides to (0, +-2, z); closed by the stern
+        // face x = 0 and the bottom and top faces.
+        let v = vec![[10.0, 0.0, 0.0], [12.0, 0.0, 2.0], [0.0, 2.0, 0.0], [0.0, 2.0, 2.0], [0.0, -2.0, 0.0], [0.0, -2.0, 2.0]];
+        let t = vec![[0, 2, 3], [0, 3, 1], [0, 1, 5], [0, 5, 4], [2, 4, 5], [2, 5, 3], [0, 4, 2], [1, 3, 5]];
+        let s = crate::hull::TriSurface::new(v, t).unwrap();
+        let x = foremost_x_in_band(&s, 0.5, 1.0, 0.0).unwrap();
+        assert!((x - 11.0).abs() < 1e-12, "{x}");
+        // At z = 1 the side triangle (stem foot, (0, 2, 2), stem head) runs from (11, 0) to
+        // (5, 1): it reaches y = 1 at x = 5, an interior point of the triangle, not an edge.
+        let x = foremost_x_in_band(&s, 0.5, 1.0, 1.0).unwrap();
+        assert!((x - 5.0).abs() < 1e-12, "{x}");
+        assert!(foremost_x_in_band(&s, 3.0, 4.0, 0.0).is_none());
+        assert_eq!(fore_shoulder_x(&s), 0.0);
+    }
+}
