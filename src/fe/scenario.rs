@@ -348,9 +348,10 @@ mod tests {
         let s = crate::hull::TriSurface::new(v, t).unwrap();
         let x = foremost_x_in_band(&s, 0.5, 1.0, 0.0).unwrap();
         assert!((x - 11.0).abs() < 1e-12, "{x}");
-        // At z = 1 the side triangle (stem foot, (0, 2, 2), stem head) runs from (11, 0) to
-        // (5, 1): it reaches y = 1 at x = 5, an interior point of the triangle, not an edge.
-        let x = foremost_x_in_band(&s, 0.5, 1.0, 1.0).unwrap();
+        // Outside y = 1 in 0.5 <= z <= 0.8 only the side triangle (stem foot, (0, 2, 0),
+        // (0, 2, 2)), the plane x = 10 - 5y, has points: foremost at y = 1, x = 5, inside the
+        // triangle (no edge of it enters that region).
+        let x = foremost_x_in_band(&s, 0.5, 0.8, 1.0).unwrap();
         assert!((x - 5.0).abs() < 1e-12, "{x}");
         assert!(foremost_x_in_band(&s, 3.0, 4.0, 0.0).is_none());
         assert_eq!(fore_shoulder_x(&s), 0.0);
