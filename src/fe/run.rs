@@ -165,6 +165,7 @@ fn summary(
             "steps_s": sim.timing.steps_s,
             "elements": sim.timing.elements_s / sim.timing.steps_s.max(1e-12),
             "contact": sim.timing.contact_s / sim.timing.steps_s.max(1e-12),
+            "self_contact": sim.timing.self_contact_s / sim.timing.steps_s.max(1e-12),
             "nodes_and_rest": 1.0 - (sim.timing.elements_s + sim.timing.contact_s) / sim.timing.steps_s.max(1e-12),
             "output_and_setup_s": wall - sim.timing.steps_s,
         },

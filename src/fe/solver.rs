@@ -63,6 +63,8 @@ pub struct Timing {
     pub steps_s: f64,
     pub elements_s: f64,
     pub contact_s: f64,
+    /// The part of `contact_s` spent in the ice-ice self-contact.
+    pub self_contact_s: f64,
 }
 
 /// Limits of the numerical watchdog.
@@ -538,7 +540,9 @@ impl Simulation {
             self.contact_area[c] = area;
             self.contact_nodes_in_contact[c] = count;
         }
+        let started = Instant::now();
         self.ice_ice_contact(dt);
+        self.timing.self_contact_s += started.elapsed().as_secs_f64();
     }
 
     /// Self-contact forces: node and face nodes get equal and opposite forces; they count as
