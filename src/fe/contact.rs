@@ -181,6 +181,10 @@ fn node_force(c: &RigidContact, body: &RigidBody, inp: &ContactInput, n: usize, 
 /// diagonal of a warped quad (just outside both of its triangles once they tilt apart) is kept.
 const VERTEX_EDGE_TOLERANCE: f64 = 1e-3;
 
+/// A body vertex found behind an ice face: (vertex index, world position, depth, the face
+/// triangle's nodes, barycentric weights of the projection, the face's outward normal).
+type VertexHit = (usize, Vec3, f64, [u32; 3], [f64; 3], Vec3);
+
 /// A rigid-body vertex inside the ice: `force` acts on the body at `vertex` (world), and
 /// its negative on the ice face nodes with `weights`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -238,7 +242,7 @@ pub fn rigid_vertices_on_faces(
     }
     let mut hit = vec![false; reference.len()];
     let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len());
-    let found: Vec<(usize, Vec3, f64, [u32; 3], [f64; 3], Vec3)> = vertices
+    let found: Vec<VertexHit> = vertices
         .par_iter()
         .filter_map(|&(i, w)| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;

@@ -208,7 +208,7 @@ fn ice_resistance(rec: &Recorder, name: &str) -> Option<Vec<(&'static str, serde
     let t0 = t_c + 0.5 * (t_end - t_c);
     let rows: Vec<(f64, f64, f64)> = (1..t.len()).filter(|&k| t[k] > t0).map(|k| (t[k] - t[k - 1].max(t0), -fx[k], -bow_x[k])).collect();
     let span: f64 = rows.iter().map(|r| r.0).sum();
-    if !(span > 0.0) {
+    if span <= 0.0 {
         return None;
     }
     let mean = |f: &dyn Fn(&(f64, f64, f64)) -> f64| rows.iter().map(|r| r.0 * f(r)).sum::<f64>() / span;
