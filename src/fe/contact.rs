@@ -199,7 +199,8 @@ pub struct VertexContact {
 /// vertices enter the ice between ice nodes are pushed back out of the face they crossed, so
 /// they cannot cut through. Same penalty and depth as the node-to-surface pass, k = f m / dt0^2
 /// with m the face's mass at the projection; frictionless (the node pass carries friction).
-/// Candidate faces come from a spatial hash of the ice surface built for the step.
+/// Candidate faces come from a spatial hash, built for the step, of the ice faces within reach of
+/// the body vertices that lie inside the ice's bounding box.
 #[allow(clippy::too_many_arguments)]
 pub fn rigid_vertices_on_faces(
     c: &RigidContact,
@@ -240,14 +241,34 @@ pub fn rigid_vertices_on_faces(
         reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
     }
+    // Only the faces within reach of those vertices enter the step's spatial hash (a ship's
+    // bow touches a small part of a large sheet; hashing the whole surface every step cost
+    // more than the element pass).
+    let (mut vlo, mut vhi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for (_, w) in &vertices {
+        for d in 0..3 {
+            vlo[d] = vlo[d].min(w[d] - depth);
+            vhi[d] = vhi[d].max(w[d] + depth);
+        }
+    }
+    let near: Vec<crate::fe::mesh::Face> = faces
+        .iter()
+        .filter(|f| {
+            (0..3).all(|d| {
+                let (a, b) = f.nodes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(x[n as usize][d]), b.max(x[n as usize][d])));
+                b >= vlo[d] && a <= vhi[d]
+            })
+        })
+        .copied()
+        .collect();
     let mut hit = vec![false; reference.len()];
-    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len());
+    let grid = crate::fe::self_contact::FaceGrid::new(&near, x, depth, vertices.len());
     let found: Vec<VertexHit> = vertices
         .par_iter()
         .filter_map(|&(i, w)| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
             for f in grid.near(w) {
-                let q = faces[f as usize].nodes;
+                let q = near[f as usize].nodes;
                 for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
                     if let Some((d, wts, normal)) = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth, VERTEX_EDGE_TOLERANCE) {
                         if best.is_none_or(|b| d < b.0) {
