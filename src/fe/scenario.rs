@@ -187,7 +187,7 @@ fn ice_model(case: &Case, mesh: Mesh) -> Model {
 pub const HULL: &str = "hull";
 
 /// Characteristic length of the floating sheet, l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4)
-/// (models.md 3; Hetenyi 1946), m, with the FE ice's own E and nu (`FeMaterial`): the length
+/// (D = E h^3 / (12 (1 - nu^2)) and k = rho_w g of models.md 3; l_c = (D/k)^(1/4), Hetenyi 1946), m, with the FE ice's own E and nu (`FeMaterial`): the length
 /// over which an edge load bends the sheet (its deflection decays as exp(-x / (sqrt 2 l_c))).
 pub fn characteristic_length(case: &Case) -> f64 {
     let m = &case.fe.material;
