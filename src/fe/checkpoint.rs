@@ -28,7 +28,7 @@ use crate::io::IoError;
 /// File name of the checkpoint in the output directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 /// Layout of the payload; raise it whenever a saved struct changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const MAGIC: &[u8; 8] = b"SHPCKPT\0";
 const SHIPICE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
@@ -107,6 +107,9 @@ pub struct SimState {
     /// Friction history per body and node, and the forces of the last step that the
     /// trapezoidal work sums read.
     pub tangential: Vec<Vec<Vec3>>,
+    /// Per body: the revealed penetration depth of each ice node and body vertex.
+    pub node_reference: Vec<Vec<Option<f64>>>,
+    pub vertex_reference: Vec<Vec<Option<f64>>>,
     pub f_contact: Vec<Vec3>,
     pub f_contact_old: Vec<Vec3>,
     pub in_contact: Vec<bool>,
@@ -156,6 +159,8 @@ impl Simulation {
             surface_nodes: self.surface_nodes.clone(),
             node_area: self.node_area.clone(),
             tangential: self.tangential.clone(),
+            node_reference: self.node_reference.clone(),
+            vertex_reference: self.vertex_reference.clone(),
             f_contact: self.f_contact.clone(),
             f_contact_old: self.f_contact_old.clone(),
             in_contact: self.in_contact.clone(),
@@ -184,6 +189,8 @@ impl Simulation {
             ("contact areas", s.contact_area.len(), bodies),
             ("contact node counts", s.contact_nodes_in_contact.len(), bodies),
             ("friction histories", s.tangential.len(), bodies),
+            ("node reference depths", s.node_reference.len(), bodies),
+            ("vertex reference depths", s.vertex_reference.len(), bodies),
             ("node areas", s.node_area.len(), nodes),
             ("contact forces", s.f_contact.len(), nodes),
             ("previous contact forces", s.f_contact_old.len(), nodes),
@@ -194,6 +201,14 @@ impl Simulation {
         for (what, saved, built) in sizes {
             if saved != built {
                 return Err(misfit(format!("{saved} {what} saved, the case builds {built}")));
+            }
+        }
+        if s.node_reference.iter().any(|t| t.len() != nodes) {
+            return Err(misfit(format!("a node reference-depth list is not of {nodes} nodes")));
+        }
+        for (b, refs) in s.vertex_reference.iter().enumerate() {
+            if refs.len() != self.vertex_reference[b].len() {
+                return Err(misfit(format!("body {b}: {} vertex reference depths saved, the case builds {}", refs.len(), self.vertex_reference[b].len())));
             }
         }
         if s.tangential.iter().any(|t| t.len() != nodes) {
@@ -245,6 +260,8 @@ impl Simulation {
         self.surface_nodes = s.surface_nodes;
         self.node_area = s.node_area;
         self.tangential = s.tangential;
+        self.node_reference = s.node_reference;
+        self.vertex_reference = s.vertex_reference;
         self.f_contact = s.f_contact;
         self.f_contact_old = s.f_contact_old;
         self.in_contact = s.in_contact;
@@ -341,7 +358,7 @@ mod tests {
     #[test]
     fn foreign_damaged_and_truncated_files_are_refused() {
         assert_eq!(decode(b"PK\x03\x04 a zip file").unwrap_err(), "not a shipice checkpoint");
-        assert!(decode(&header(FORMAT_VERSION + 1, SHIPICE_VERSION, b"")).unwrap_err().contains("checkpoint format 2"));
+        assert!(decode(&header(FORMAT_VERSION + 1, SHIPICE_VERSION, b"")).unwrap_err().contains("checkpoint format 3"));
         let other = decode(&header(FORMAT_VERSION, "0.0.1-old", b"")).unwrap_err();
         assert!(other.contains("written by shipice 0.0.1-old"), "{other}");
         let mut damaged = header(FORMAT_VERSION, SHIPICE_VERSION, b"payload");

@@ -17,6 +17,16 @@
 //!   exterior face area and V its share of the element volume.
 //! Friction: Coulomb with mu = mu_d + (mu_s - mu_d) exp(-c |v_t|) (LS-DYNA FS, FD, DC), by an
 //! elastic predictor with the normal penalty stiffness and a return to mu |f_n|.
+//!
+//! Revealed penetrations: a node (or rigid vertex) that approaches a surface enters it by at
+//! most its normal approach speed times dt in the step it is first found inside. Deeper first
+//! penetrations are revealed, not made: erosion exposed a node, or a face, that the rigid body
+//! had already passed (its edges between vertices cut through ice faces undetected). Pushing
+//! that depth out at once with f = k d releases 1/2 k d^2 into one node (with k = f m/dt0^2, a
+//! 1 cm revealed depth gives the node about 60 m/s), so the contact keeps the revealed part as
+//! a reference depth d_ref = d_first - v_approach dt and pushes with k (d - d_ref)+; d_ref
+//! follows the depth down when the node moves out, and is dropped when contact ends (the idea
+//! of LS-DYNA's IGNORE = 1 for initial penetrations, applied to penetrations revealed later).
 
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
@@ -64,6 +74,8 @@ pub struct NodeContact {
     pub force: Vec3,
     pub normal_force: f64,
     pub depth: f64,
+    /// Closest point of the body surface, in the body frame.
+    pub surface_point: Vec3,
 }
 
 /// Everything a contact node needs, gathered by the solver.
@@ -81,9 +93,22 @@ pub struct ContactInput<'a> {
     pub dt_initial: f64,
 }
 
+/// The depth that pushes: `depth` less the revealed reference depth (module header). `reference`
+/// is the state of one node or vertex (`None`: not in contact in the previous step); `approach`
+/// the depth it can have made in this step (normal approach speed times dt).
+fn pushing_depth(reference: &mut Option<f64>, depth: f64, approach: f64) -> f64 {
+    let d_ref = match *reference {
+        None => (depth - approach).max(0.0),
+        Some(r) => r.min(depth),
+    };
+    *reference = Some(d_ref);
+    depth - d_ref
+}
+
 /// Contact forces on the candidate nodes of one interface. `tangential` holds the friction
-/// state (elastic tangential force) per node and is updated. Returns one entry per input node.
-pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3]) -> Vec<NodeContact> {
+/// state (elastic tangential force) per node and `reference` the revealed depth (module header);
+/// both are updated. Returns one entry per input node.
+pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3], reference: &mut [Option<f64>]) -> Vec<NodeContact> {
     let (lo, hi) = body.world_aabb(c.search_depth);
     let inside_box = |p: &Vec3| (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d]);
     inp.nodes
@@ -107,7 +132,7 @@ pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tan
                         let nrm = body.surface.triangle(tri).normal().unwrap_or(Vector::Z);
                         [nrm.x, nrm.y, nrm.z]
                     };
-                    (n, Some((depth, body.to_world_vector(local_normal))))
+                    (n, Some((depth, body.to_world_vector(local_normal), [proj.point.x, proj.point.y, proj.point.z])))
                 }
                 _ => (n, None),
             }
@@ -117,9 +142,15 @@ pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tan
         .map(|(n, hit)| match hit {
             None => {
                 tangential[n] = [0.0; 3];
+                reference[n] = None;
                 NodeContact::default()
             }
-            Some((depth, normal)) => node_force(c, body, inp, n, depth, normal, &mut tangential[n]),
+            Some((depth, normal, surface_point)) => {
+                // The node moves into the body at -(v_rel . n), n pointing out of the body.
+                let approach = (-dot(sub(inp.v[n], body.velocity_at(inp.x[n])), normal)).max(0.0) * inp.dt;
+                let pushing = pushing_depth(&mut reference[n], depth, approach);
+                NodeContact { depth, surface_point, ..node_force(c, body, inp, n, pushing, normal, &mut tangential[n]) }
+            }
         })
         .collect()
 }
@@ -143,12 +174,16 @@ fn node_force(c: &RigidContact, body: &RigidBody, inp: &ContactInput, n: usize, 
         trial = trial.map(|a| a * limit / mag);
     }
     *ft = trial;
-    NodeContact { force: add(normal.map(|a| a * fn_mag), trial), normal_force: fn_mag, depth }
+    NodeContact { force: add(normal.map(|a| a * fn_mag), trial), normal_force: fn_mag, depth, surface_point: [0.0; 3] }
 }
 
 /// Barycentric band of the rigid-vertex test: 1e-3 of the triangle, so that a vertex on the
 /// diagonal of a warped quad (just outside both of its triangles once they tilt apart) is kept.
 const VERTEX_EDGE_TOLERANCE: f64 = 1e-3;
+
+/// A body vertex found behind an ice face: (vertex index, world position, depth, the face
+/// triangle's nodes, barycentric weights of the projection, the face's outward normal).
+type VertexHit = (usize, Vec3, f64, [u32; 3], [f64; 3], Vec3);
 
 /// A rigid-body vertex inside the ice: `force` acts on the body at `vertex` (world), and
 /// its negative on the ice face nodes with `weights`.
@@ -164,14 +199,19 @@ pub struct VertexContact {
 /// vertices enter the ice between ice nodes are pushed back out of the face they crossed, so
 /// they cannot cut through. Same penalty and depth as the node-to-surface pass, k = f m / dt0^2
 /// with m the face's mass at the projection; frictionless (the node pass carries friction).
-/// Candidate faces come from a spatial hash of the ice surface built for the step.
+/// Candidate faces come from a spatial hash, built for the step, of the ice faces within reach of
+/// the body vertices that lie inside the ice's bounding box.
+#[allow(clippy::too_many_arguments)]
 pub fn rigid_vertices_on_faces(
     c: &RigidContact,
     body: &RigidBody,
     faces: &[crate::fe::mesh::Face],
     x: &[Vec3],
+    v: &[Vec3],
     mass: &[f64],
+    dt: f64,
     dt_initial: f64,
+    reference: &mut [Option<f64>],
 ) -> Vec<VertexContact> {
     let depth = c.search_depth;
     // Broad phase: the vertices inside the ice surface's bounding box.
@@ -186,25 +226,49 @@ pub fn rigid_vertices_on_faces(
     }
     let (blo, bhi) = body.world_aabb(0.0);
     if (0..3).any(|d| bhi[d] < lo[d] || blo[d] > hi[d]) {
+        reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
     }
-    let vertices: Vec<Vec3> = body
+    let vertices: Vec<(usize, Vec3)> = body
         .surface
         .vertices()
         .iter()
         .map(|p| add(body.position, body.to_world_vector([p.x, p.y, p.z])))
-        .filter(|w| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
+        .enumerate()
+        .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
         .collect();
     if vertices.is_empty() {
+        reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
     }
-    let grid = crate::fe::self_contact::FaceGrid::new(faces, x, depth, vertices.len());
-    vertices
+    // Only the faces within reach of those vertices enter the step's spatial hash (a ship's
+    // bow touches a small part of a large sheet; hashing the whole surface every step cost
+    // more than the element pass).
+    let (mut vlo, mut vhi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for (_, w) in &vertices {
+        for d in 0..3 {
+            vlo[d] = vlo[d].min(w[d] - depth);
+            vhi[d] = vhi[d].max(w[d] + depth);
+        }
+    }
+    let near: Vec<crate::fe::mesh::Face> = faces
+        .iter()
+        .filter(|f| {
+            (0..3).all(|d| {
+                let (a, b) = f.nodes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(x[n as usize][d]), b.max(x[n as usize][d])));
+                b >= vlo[d] && a <= vhi[d]
+            })
+        })
+        .copied()
+        .collect();
+    let mut hit = vec![false; reference.len()];
+    let grid = crate::fe::self_contact::FaceGrid::new(&near, x, depth, vertices.len());
+    let found: Vec<VertexHit> = vertices
         .par_iter()
-        .filter_map(|&w| {
+        .filter_map(|&(i, w)| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
             for f in grid.near(w) {
-                let q = faces[f as usize].nodes;
+                let q = near[f as usize].nodes;
                 for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
                     if let Some((d, wts, normal)) = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth, VERTEX_EDGE_TOLERANCE) {
                         if best.is_none_or(|b| d < b.0) {
@@ -213,13 +277,50 @@ pub fn rigid_vertices_on_faces(
                     }
                 }
             }
-            best.map(|(d, tri, wts, normal)| {
-                let m_face: f64 = (0..3).map(|k| wts[k] * mass[tri[k] as usize]).sum();
-                let k = match c.stiffness {
-                    PenaltyStiffness::Mass(f) | PenaltyStiffness::Geometric(f) => f * m_face / (dt_initial * dt_initial),
-                };
-                VertexContact { vertex: w, face_nodes: tri, weights: wts, force: normal.map(|a| a * k * d) }
-            })
+            best.map(|(d, tri, wts, normal)| (i, w, d, tri, wts, normal))
         })
-        .collect()
+        .collect();
+    // In vertex order (the parallel collect keeps it): deterministic for any thread count.
+    let contacts = found
+        .into_iter()
+        .map(|(i, w, d, tri, wts, normal)| {
+            hit[i] = true;
+            let m_face: f64 = (0..3).map(|k| wts[k] * mass[tri[k] as usize]).sum();
+            let v_face = (0..3).fold([0.0; 3], |acc, k| add(acc, v[tri[k] as usize].map(|a| a * wts[k])));
+            // The vertex moves into the ice at -(v_vertex - v_face) . n, n the face's outward normal.
+            let approach = (-dot(sub(body.velocity_at(w), v_face), normal)).max(0.0) * dt;
+            let pushing = pushing_depth(&mut reference[i], d, approach);
+            let k = match c.stiffness {
+                PenaltyStiffness::Mass(f) | PenaltyStiffness::Geometric(f) => f * m_face / (dt_initial * dt_initial),
+            };
+            VertexContact { vertex: w, face_nodes: tri, weights: wts, force: normal.map(|a| a * k * pushing) }
+        })
+        .collect();
+    for (r, h) in reference.iter_mut().zip(&hit) {
+        if !h {
+            *r = None;
+        }
+    }
+    contacts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pushing_depth;
+
+    /// A penetration made in the step is pushed back whole; a deeper first penetration keeps
+    /// its revealed part as the reference, which follows the depth down and is dropped with
+    /// the contact.
+    #[test]
+    fn revealed_penetration_is_not_pushed_back() {
+        let mut r = None;
+        assert_eq!(pushing_depth(&mut r, 1e-4, 2e-4), 1e-4);
+        assert_eq!(r, Some(0.0));
+        let mut r = None;
+        assert!((pushing_depth(&mut r, 0.05, 1e-4) - 1e-4).abs() < 1e-15);
+        assert!((pushing_depth(&mut r, 0.0502, 1e-4) - 3e-4).abs() < 1e-12);
+        assert_eq!(pushing_depth(&mut r, 0.03, 0.0), 0.0);
+        assert_eq!(r, Some(0.03));
+        assert!((pushing_depth(&mut r, 0.031, 0.0) - 1e-3).abs() < 1e-12);
+    }
 }

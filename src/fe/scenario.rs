@@ -11,12 +11,18 @@
 //! mesh of `fe.element_size` cubes with their diagonal on the cone axis, base nodes fixed) crushed by a rigid square plate that
 //! starts `gap` above the tip and moves down the axis at `speed`, with eroding penalty contact
 //! (`fe.contact`). No water.
+//! `ship`: a rigid hull (`ship.hull_file`, else the parametric MT Uikku) towed at `ship.speed`
+//! into a floating ice sheet (level ice, or an open channel of width gamma B), with eroding
+//! hull-ice contact and ice-ice self-contact; see `ship` and docs/fe-model.md "Ship in ice".
 
-use crate::case::{Case, Erosion, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
+use std::path::Path;
+
+use crate::case::{Case, Erosion, FarEdges, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure};
 use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError, VoxelGrid};
+use crate::fe::hex8::Vec3;
 use crate::fe::rigid::RigidBody;
 use crate::fe::self_contact::SelfContactParams;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
@@ -65,10 +71,13 @@ pub struct Setup {
     pub bodies: Vec<(RigidBody, RigidContact)>,
 }
 
-pub fn build(case: &Case) -> Result<Setup, MeshError> {
+/// Builds the case's scenario; `hull_path` is `ship.hull_file` resolved against the case
+/// file's directory (`LoadedCase::hull_path`), used by the `ship` scenario.
+pub fn build(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
     match case.fe.scenario {
         Scenario::PlateBending | Scenario::Block => Ok(Setup { model: plate_or_block(case)?, bodies: Vec::new() }),
         Scenario::Cone => cone(case),
+        Scenario::Ship => ship(case, hull_path),
     }
 }
 
@@ -171,5 +180,180 @@ fn ice_model(case: &Case, mesh: Mesh) -> Model {
         time_step_scale: case.fe.time_step_scale,
         gravity: [0.0, 0.0, -case.run.gravity],
         ..Model::new(mesh, material(case), case.ice_density_fe(), kernel(case))
+    }
+}
+
+/// Name of the hull body in the `ship` scenario (its time-history columns are `hull_*`).
+pub const HULL: &str = "hull";
+
+/// Characteristic length of the floating sheet, l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4)
+/// (D = E h^3 / (12 (1 - nu^2)) and k = rho_w g of models.md 3; l_c = (D/k)^(1/4), Hetenyi 1946), m, with the FE ice's own E and nu (`FeMaterial`): the length
+/// over which an edge load bends the sheet (its deflection decays as exp(-x / (sqrt 2 l_c))).
+pub fn characteristic_length(case: &Case) -> f64 {
+    let m = &case.fe.material;
+    let (e, nu, h) = (m.youngs_modulus(), m.poisson_ratio(), case.ice.thickness);
+    (e * h.powi(3) / (12.0 * (1.0 - nu * nu) * case.water.density * case.run.gravity)).powf(0.25)
+}
+
+/// Length (along x, from the ice edge) and width of the ice sheet, m. Defaults (docs/fe-model.md
+/// "Ship in ice"): the stem's path bow_gap + v T plus 2 l_c of intact ice ahead of the final stem
+/// position, and the ship breadth plus 2 l_c on each side, so that the fixed far edges are at
+/// least 2 l_c from every load (there the bending field is below exp(-sqrt 2) = 24 % of its
+/// peak and falling). Seed 002 modelled 4 L x 2 B of water for 80 s at up to 1 m/s: the ice
+/// only needs to cover the hull's path in the simulated time.
+pub fn sheet_extent(case: &Case, breadth: f64) -> (f64, f64) {
+    let sheet = &case.fe.sheet;
+    let lc = characteristic_length(case);
+    let path = sheet.bow_gap + case.ship.speed * case.run.end_time;
+    (sheet.length.unwrap_or(path + 2.0 * lc), sheet.width.unwrap_or(breadth + 4.0 * lc))
+}
+
+/// The rigid hull of the `ship` scenario in its own frame: `ship.hull_file`, else the parametric
+/// MT Uikku (`HullParticulars::uikku()`, default resolution, about 30,000 triangles).
+pub fn hull_surface(hull_path: Option<&Path>) -> Result<crate::hull::TriSurface, MeshError> {
+    let surface = match hull_path {
+        Some(path) => crate::hull::import(path),
+        None => crate::hull::generate(&crate::hull::HullParticulars::uikku(), crate::hull::HullResolution::default()),
+    };
+    surface.map_err(|e| MeshError(format!("hull: {e}")))
+}
+
+/// The foremost x of a closed surface within the band z_lo <= z <= z_hi and outside the open
+/// channel, |y| >= y_min: each triangle clipped (Sutherland-Hodgman) to the half-spaces of
+/// that region, once for each side of the channel; a linear function's maximum over a convex
+/// polygon is at one of its corners.
+pub fn foremost_x_in_band(surface: &crate::hull::TriSurface, z_lo: f64, z_hi: f64, y_min: f64) -> Option<f64> {
+    // Keep the part of `poly` where sign * p[axis] >= sign * bound.
+    fn clip(poly: Vec<Vec3>, axis: usize, sign: f64, bound: f64) -> Vec<Vec3> {
+        let inside = |p: &Vec3| sign * p[axis] >= sign * bound;
+        let mut out = Vec::with_capacity(poly.len() + 2);
+        for k in 0..poly.len() {
+            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+            if inside(&a) {
+                out.push(a);
+            }
+            if inside(&a) != inside(&b) {
+                let s = (bound - a[axis]) / (b[axis] - a[axis]);
+                out.push(std::array::from_fn(|d| a[d] + s * (b[d] - a[d])));
+            }
+        }
+        out
+    }
+    let v = surface.vertices();
+    let mut best: Option<f64> = None;
+    for t in surface.triangles() {
+        for side in [1.0, -1.0] {
+            let mut poly: Vec<Vec3> = t.iter().map(|&i| v[i as usize]).collect();
+            for (axis, sign, bound) in [(2, 1.0, z_lo), (2, -1.0, z_hi), (1, side, side * y_min)] {
+                poly = clip(poly, axis, sign, bound);
+            }
+            for p in &poly {
+                best = Some(best.map_or(p[0], |m| m.max(p[0])));
+            }
+        }
+    }
+    best
+}
+
+/// x of the fore shoulder: the foremost vertex at the full half-breadth (|y| within 1e-3 of its
+/// maximum). For the parametric hulls it is the forward end of the parallel midbody; forward of
+/// it lies the bow, which breaks the ice; aft of it the ice is only pushed aside and under.
+pub fn fore_shoulder_x(surface: &crate::hull::TriSurface) -> f64 {
+    let b = surface.vertices().iter().map(|p| p[1].abs()).fold(0.0, f64::max);
+    surface.vertices().iter().filter(|p| p[1].abs() >= (1.0 - 1e-3) * b).map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Ship in ice (seed 002 sections 3-4): a floating ice sheet of 8-node bricks, `fe.element_size`
+/// in plane and `fe.layers` through `ice.thickness`, at its equilibrium draught rho_i h / rho_w on
+/// the buoyancy foundation with gravity; its near edge at x = 0, its far end at x = length, y
+/// centred on the ship's path. Level ice (`channel.width_ratio` = 0) or two intact halves beside
+/// an open channel of width gamma B (seed 002 eq. 1; no broken ice in the channel, as in the
+/// seed). The far end and the outer sides are fixed in x and y (`fe.sheet.far_edges`); the ice
+/// edge and the channel edges are free. The hull, keel `fe.ship.draught` below the water level,
+/// centred on y = 0, starts with its foremost point in the ice's depth band and outside the
+/// channel (the first point to meet the ice, seed 002: contact within 1 s) `fe.sheet.bow_gap`
+/// before the ice edge and is towed at `ship.speed` along +x (prescribed motion, seed 002
+/// *BOUNDARY_PRESET_MOTION_RIGID). The whole closed hull is the contact surface (its inside test
+/// needs a closed surface; the contact search only visits ice nodes inside the hull's bounding
+/// box and hull vertices inside the ice's, so the parts away from the ice cost little).
+fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
+    let surface = hull_surface(hull_path)?;
+    let (lo, hi) = surface.bounds();
+    let breadth = hi[1] - lo[1];
+    let (h, es) = (case.ice.thickness, case.fe.element_size);
+    let z_bottom = case.water.level - case.ice_density_fe() / case.water.density * h;
+    let (length, width) = sheet_extent(case, breadth);
+    if !(length.is_finite() && width.is_finite()) {
+        return Err(MeshError("ice sheet: no characteristic length without gravity; give fe.sheet.length and fe.sheet.width".into()));
+    }
+    let channel = case.channel.width_ratio * breadth;
+    let side = 0.5 * (width - channel);
+    if side < es {
+        return Err(MeshError(format!(
+            "ice sheet: width {width:.2} m leaves {side:.2} m of ice beside the {channel:.2} m channel, less than one element ({es} m)"
+        )));
+    }
+    let nx = divisions(length, es);
+    let mut mesh = if channel == 0.0 {
+        block([0.0, -0.5 * width, z_bottom], [length, width, h], [nx, divisions(width, es), case.fe.layers])?
+    } else {
+        let n = [nx, divisions(side, es), case.fe.layers];
+        let mut m = block([0.0, -0.5 * width, z_bottom], [length, side, h], n)?;
+        m.append(&block([0.0, 0.5 * channel, z_bottom], [length, side, h], n)?);
+        m
+    };
+    let tol = 1e-6 * es;
+    let mut velocity_bcs = Vec::new();
+    if case.fe.sheet.far_edges == FarEdges::Fixed {
+        let edges = mesh.nodes_where(|p| (p[0] - length).abs() < tol || (p[1].abs() - 0.5 * width).abs() < tol);
+        mesh.node_sets.insert("far_edges".into(), edges.clone());
+        velocity_bcs.push(VelocityBc { name: "far_edges".into(), nodes: edges, components: [true, true, false], velocity: [0.0; 3], ramp_time: 0.0 });
+    }
+    // World z -> hull frame: the keel (lowest point) sits fe.ship.draught below the water level.
+    let to_hull = case.fe.ship.draught + lo[2] - case.water.level;
+    let fore = foremost_x_in_band(&surface, z_bottom + to_hull, z_bottom + h + to_hull, 0.5 * channel)
+        .ok_or_else(|| MeshError(format!("hull: no part of the hull meets the ice (fe.ship.draught = {}, channel {channel:.2} m wide)", case.fe.ship.draught)))?;
+    let position = [-case.fe.sheet.bow_gap - fore, 0.0, -to_hull];
+    let mut hull = RigidBody::from_surface(HULL, &surface, position).map_err(|e| MeshError(e.to_string()))?;
+    hull.velocity = [case.ship.speed, 0.0, 0.0];
+    hull.bow_from_x = Some(fore_shoulder_x(&surface));
+    let model = Model {
+        water: Some(Water {
+            density: case.water.density,
+            level: case.water.level,
+            gravity: case.run.gravity,
+            drag_coefficient: case.water.drag_coefficient,
+        }),
+        velocity_bcs,
+        ..ice_model(case, mesh)
+    };
+    // Penetration searched to one layer: a hull point under the sheet is never taken to be
+    // behind its top face.
+    let depth = es.min(h / case.fe.layers as f64);
+    Ok(Setup { model, bodies: vec![(hull, contact(case, depth))] })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A wedge bow: the foremost point of the band is where its raked stem crosses the top of
+    /// the band, and outside a channel where the flared side reaches the channel edge.
+    #[test]
+    fn foremost_point_of_a_raked_wedge() {
+        // Stem line from (10, 0, 0) to (12, 0, 2); sides to (0, +-2, z); closed by the stern
+        // face x = 0 and the bottom and top faces.
+        let v = vec![[10.0, 0.0, 0.0], [12.0, 0.0, 2.0], [0.0, 2.0, 0.0], [0.0, 2.0, 2.0], [0.0, -2.0, 0.0], [0.0, -2.0, 2.0]];
+        let t = vec![[0, 2, 3], [0, 3, 1], [0, 1, 5], [0, 5, 4], [2, 4, 5], [2, 5, 3], [0, 4, 2], [1, 3, 5]];
+        let s = crate::hull::TriSurface::new(v, t).unwrap();
+        let x = foremost_x_in_band(&s, 0.5, 1.0, 0.0).unwrap();
+        assert!((x - 11.0).abs() < 1e-12, "{x}");
+        // Outside y = 1 in 0.5 <= z <= 0.8 only the side triangle (stem foot, (0, 2, 0),
+        // (0, 2, 2)), the plane x = 10 - 5y, has points: foremost at y = 1, x = 5, inside the
+        // triangle (no edge of it enters that region).
+        let x = foremost_x_in_band(&s, 0.5, 0.8, 1.0).unwrap();
+        assert!((x - 5.0).abs() < 1e-12, "{x}");
+        assert!(foremost_x_in_band(&s, 3.0, 4.0, 0.0).is_none());
+        assert_eq!(fore_shoulder_x(&s), 0.0);
     }
 }

@@ -64,6 +64,8 @@ pub struct Timing {
     pub steps_s: f64,
     pub elements_s: f64,
     pub contact_s: f64,
+    /// The part of `contact_s` spent in the ice-ice self-contact.
+    pub self_contact_s: f64,
 }
 
 /// Limits of the numerical watchdog.
@@ -117,6 +119,10 @@ pub struct Simulation {
     pub(crate) node_area: Vec<f64>,
     node_volume: Vec<f64>,
     pub(crate) tangential: Vec<Vec<Vec3>>,
+    /// Per body: revealed penetration depth of each ice node and of each body vertex
+    /// (`contact` module header; `None` = not in contact in the previous step).
+    pub(crate) node_reference: Vec<Vec<Option<f64>>>,
+    pub(crate) vertex_reference: Vec<Vec<Option<f64>>>,
     pub(crate) f_contact: Vec<Vec3>,
     pub(crate) f_contact_old: Vec<Vec3>,
     pub(crate) in_contact: Vec<bool>,
@@ -218,6 +224,8 @@ impl Simulation {
             node_area: vec![0.0; n_nodes],
             node_volume: vec![0.0; n_nodes],
             tangential: Vec::new(),
+            node_reference: Vec::new(),
+            vertex_reference: Vec::new(),
             f_contact: vec![[0.0; 3]; n_nodes],
             f_contact_old: vec![[0.0; 3]; n_nodes],
             in_contact: vec![false; n_nodes],
@@ -258,11 +266,14 @@ impl Simulation {
     /// Adds a rigid body and the ice's penalty contact with it (`contact.body` is set here).
     pub fn add_rigid_body(&mut self, body: RigidBody, mut contact: RigidContact) {
         contact.body = self.rigid_bodies.len();
+        let body_vertices = body.surface.vertices().len();
         self.rigid_bodies.push(body);
         self.contacts.push(contact);
         self.contact_area.push(0.0);
         self.contact_nodes_in_contact.push(0);
         self.tangential.push(vec![[0.0; 3]; self.x.len()]);
+        self.node_reference.push(vec![None; self.x.len()]);
+        self.vertex_reference.push(vec![None; body_vertices]);
     }
 
     /// Whether any contact (rigid bodies or ice-ice) is active.
@@ -480,8 +491,8 @@ impl Simulation {
                 dt,
                 dt_initial: self.dt_initial,
             };
-            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c]));
-            let (mut force, mut moment, mut count) = ([0.0; 3], [0.0; 3], 0);
+            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c]));
+            let (mut force, mut moment, mut bow, mut count) = ([0.0; 3], [0.0; 3], [0.0; 3], 0);
             for (&n, nc) in self.contact_nodes.iter().zip(&result) {
                 let n = n as usize;
                 self.in_contact[n] = nc.depth > 0.0;
@@ -491,12 +502,20 @@ impl Simulation {
                     self.f_ext[n] = hex8::add(self.f_ext[n], nc.force);
                     force = hex8::sub(force, nc.force);
                     moment = hex8::sub(moment, hex8::cross(hex8::sub(self.x[n], body.position), nc.force));
+                    if body.on_bow(nc.surface_point) {
+                        bow = hex8::sub(bow, nc.force);
+                    }
                 }
             }
             // Rigid vertices that entered the ice between its nodes.
-            let vertex_hits = self.pool.install(|| contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.x, &self.mass, self.dt_initial));
+            let vertex_hits = self.pool.install(|| {
+                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.x, &self.v, &self.mass, dt, self.dt_initial, &mut self.vertex_reference[c])
+            });
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
+                if body.on_bow(body.to_local(vc.vertex)) {
+                    bow = hex8::add(bow, vc.force);
+                }
                 moment = hex8::add(moment, hex8::cross(hex8::sub(vc.vertex, body.position), vc.force));
                 for (k, &m) in vc.face_nodes.iter().enumerate() {
                     let share = vc.force.map(|a| -a * vc.weights[k]);
@@ -519,10 +538,13 @@ impl Simulation {
             let body = &mut self.rigid_bodies[c];
             body.force = force;
             body.moment = moment;
+            body.bow_force = bow;
             self.contact_area[c] = area;
             self.contact_nodes_in_contact[c] = count;
         }
+        let started = Instant::now();
         self.ice_ice_contact(dt);
+        self.timing.self_contact_s += started.elapsed().as_secs_f64();
     }
 
     /// Self-contact forces: node and face nodes get equal and opposite forces; they count as
