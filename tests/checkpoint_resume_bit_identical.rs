@@ -25,7 +25,7 @@ fn cone_sets() -> Vec<String> {
 
 fn simulation(loaded: &case::LoadedCase) -> Simulation {
     let c = &loaded.case;
-    let setup = scenario::build(c).unwrap();
+    let setup = scenario::build(c, None).unwrap();
     let mut sim = Simulation::new(setup.model, 2).unwrap();
     for (body, contact) in setup.bodies {
         sim.add_rigid_body(body, contact);
