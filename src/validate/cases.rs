@@ -97,7 +97,8 @@ pub fn uikku_narrow_channel(dir: &Path, modes: Modes, s: &Settings) -> Result<Ve
         });
         let seed_value = seed.and_then(|r| r.get("R_mean_kN")).and_then(|x| x.parse::<f64>().ok());
         let stem = f.file_stem().map(|x| x.to_string_lossy().into_owned()).unwrap_or_default();
-        let (reduced, fe) = both(&f, modes, s, &format!("uikku_narrow_channel/{stem}"));
+        let modes_here = if s.fe_channels { modes } else if modes.reduced() { Modes::Reduced } else { continue };
+        let (reduced, fe) = both(&f, modes_here, s, &format!("uikku_narrow_channel/{stem}"));
         let err = |m: &Cell| seed_value.map(|r| relative_error(m, r)).unwrap_or(Cell::Missing);
         rows.push(vec![
             Cell::Text(stem),

@@ -44,6 +44,8 @@ pub struct Settings {
     pub reduced: Vec<String>,
     /// Overrides for the cone.
     pub cone: Vec<String>,
+    /// Run the FE mode on the narrow-channel matrix (not in quick passes: 24 more FE runs).
+    pub fe_channels: bool,
     pub out: PathBuf,
 }
 
@@ -53,14 +55,16 @@ impl Settings {
         if quick {
             Settings {
                 quick,
-                // A short, coarse tow: the bow and some shoulder in the ice (not a steady state).
-                fe_ship: s(&["run.end_time=6", "fe.element_size=2.0", "run.history_interval=0.05", "run.output_interval=3"]),
+                // A short, coarse tow (3 s, 2 m elements, about 35 s wall each): the bow entering
+                // the ice, not a steady state; a smoke run of the FE ship scenario.
+                fe_ship: s(&["run.end_time=3", "fe.element_size=2.0", "run.history_interval=0.05", "run.output_interval=3"]),
                 reduced: s(&["reduced.distance=120"]),
                 cone: s(&["fe.element_size=0.4", "run.end_time=0.2"]),
+                fe_channels: false,
                 out,
             }
         } else {
-            Settings { quick, fe_ship: Vec::new(), reduced: Vec::new(), cone: Vec::new(), out }
+            Settings { quick, fe_ship: Vec::new(), reduced: Vec::new(), cone: Vec::new(), fe_channels: true, out }
         }
     }
 }

@@ -87,7 +87,11 @@ pub fn write(path: &Path, tables: &[Table], s: &Settings) -> Result<(), String> 
     let plotted = script.is_file()
         && std::process::Command::new("python3").arg(script).arg(&json_path).arg("--out-dir").arg(&dir).status().is_ok_and(|st| st.success());
     let mut md = String::from("# Validation report\n\nWritten by `shipice validate");
-    md += if s.quick { " all --quick`: coarse settings (short FE tows at 2 m elements, 120 m reduced runs) that finish in minutes; not the converged results." } else { " all`." };
+    md += if s.quick {
+        " all --quick`: coarse settings that finish in minutes (FE tows of 3 s at 2 m elements, which only see the bow enter the ice, and no FE runs of the narrow channels; reduced runs of 120 m). These are smoke results, not the converged ones."
+    } else {
+        " all`."
+    };
     md += " Do not edit by hand.\n\n";
     for t in tables {
         md += &t.to_markdown();
