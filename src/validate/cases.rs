@@ -167,7 +167,13 @@ pub fn cone(dir: &Path, modes: Modes, s: &Settings) -> Result<Vec<Table>, String
         let pa = &summary["pressure_area"];
         let col = |k: &str| pa[k].as_array().map(|a| a.iter().filter_map(|x| x.as_f64()).collect::<Vec<_>>()).unwrap_or_default();
         let (d, f, a, iso) = (col("penetration_m"), col("force_N"), col("nominal_area_m2"), col("iso_force_N"));
-        for i in 0..d.len().min(f.len()).min(iso.len()).min(a.len()) {
+        // The bins nearest to every 0.25 m of penetration.
+        let n = d.len().min(f.len()).min(iso.len()).min(a.len());
+        let mut picked: Vec<usize> = (1..=16)
+            .filter_map(|k| (0..n).min_by(|&i, &j| (d[i] - 0.25 * k as f64).abs().total_cmp(&(d[j] - 0.25 * k as f64).abs())).filter(|&i| (d[i] - 0.25 * k as f64).abs() < 0.05))
+            .collect();
+        picked.dedup();
+        for i in picked {
             rows.push(vec![Cell::Num(d[i]), Cell::Num(a[i]), Cell::Num(iso[i] / 1e6), Cell::Num(f[i] / 1e6), Cell::Percent((f[i] - iso[i]) / iso[i])]);
         }
     }
