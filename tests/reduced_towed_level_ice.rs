@@ -6,7 +6,7 @@
 //! never smaller than R at vn = 0 less the speed term, and grows to at most 3 R to enclose its
 //! contact, `simulation::MAX_CRACK_GROWTH`); the area broken by bending per metre of travel
 //! must lie within [0.5, 2] B (with the parametric Uikku's near-vertical shoulders the last
-//! strip up to B/2 is crushed, not broken: measured 18.6 m = 0.89 B at 1 m/s);
+//! strip up to B/2 may be crushed instead of broken);
 //! breaks must keep coming over the whole steady window (periodic, not a single event).
 
 use shipice::case;

@@ -1,5 +1,6 @@
 //! `shipice sweep --slurm` against a real Slurm (docs/sweep.md; .ci/setup-slurm.sh starts a
-//! single-node cluster): the script is a job array over the 3 cases with `%2`, `sbatch --wait`
+//! single-node cluster): the script is a job array over 3 reduced-mode cases (channel width
+//! ratio 0.25, 0.5, 0.75) with `%2`, `sbatch --wait`
 //! runs it, and `--collect` then lists every case as completed. Without `sbatch` on PATH the
 //! test prints why and passes, except in CI (CI=true), where a missing Slurm is a failure.
 
@@ -26,7 +27,8 @@ fn slurm_job_array_runs_every_case() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let sweep = dir.join("slurm.toml");
-    let body = "[set]\n\"run.end_time\" = 0.02\n[vary]\n\"ice.thickness\" = [0.8, 0.9, 1.0]\n[slurm]\ntime = \"00:05:00\"\nmem = \"200M\"\ncpus_per_task = 1\n";
+    // A reduced-mode array over the channel width (issue 6): 40 m of travel each, about 0.2 s.
+    let body = "[set]\nmode = \"reduced\"\n\"reduced.distance\" = 40.0\n\"reduced.steady_after\" = 20.0\n[vary]\n\"channel.width_ratio\" = [0.25, 0.5, 0.75]\n[slurm]\ntime = \"00:05:00\"\nmem = \"200M\"\ncpus_per_task = 1\n";
     std::fs::write(&sweep, body).unwrap();
     let out = dir.join("out");
     let shipice = |extra: &[&str]| {
@@ -56,6 +58,8 @@ fn slurm_job_array_runs_every_case() {
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 3, "{csv}");
     assert!(rows.iter().all(|r| r[status] == "completed"), "{csv}");
+    let resistance = header.iter().position(|h| *h == "ice_resistance_mean_N").expect("the reduced summary's resistance column");
+    assert!(rows.iter().all(|r| r[resistance].parse::<f64>().is_ok_and(|v| v > 0.0)), "{csv}");
     // Everything is complete now: a second --slurm has nothing to submit.
     let o = shipice(&["--slurm"]);
     assert!(o.status.success() && text(&o).contains("nothing to submit"), "{}", text(&o));

@@ -603,8 +603,8 @@ impl Default for Reduced {
 
 /// Calibrated constants of the reduced mode, set once for every case and ship
 /// (docs/reduced-model.md, "Calibration").
-pub const REDUCED_CF: f64 = 0.5;
-pub const REDUCED_CL: f64 = 1.0 / 3.0;
+pub const REDUCED_CF: f64 = 0.25;
+pub const REDUCED_CL: f64 = 0.5;
 pub const REDUCED_CV: f64 = -0.1;
 
 /// A rigid-body degree of freedom.

@@ -96,6 +96,18 @@ pub fn failure_load(criterion: Criterion, k: &BendingConstants, ice: &BendingIce
     }
 }
 
+/// In-plane buckling load of the ice edge over a contact of length `length`, N: the floating
+/// beam's 2 sqrt(k D) per unit width (Kerr 1978, "On the buckling force of floating ice
+/// plates"; Hetenyi's beam on a Winkler foundation), k = rho_w g, D the plate rigidity. Not in
+/// the seeds: it is the failure of the ice at near-vertical sides (the shoulders), where the
+/// vertical load FV = Fcr cos(phi) - fV sin(phi) of seed 000 vanishes and the ice would
+/// otherwise be crushed through its whole thickness without limit; there the full-thickness
+/// crushing line load sigma_c h is about the buckling line load (1.04 times for test 301's ice).
+pub fn buckling_load(ice: &BendingIce, length: f64) -> f64 {
+    let d = crate::empirical::flexural_rigidity(ice.elastic_modulus, ice.poisson_ratio, ice.thickness);
+    2.0 * (ice.water_density * ice.gravity * d).sqrt() * length
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -107,6 +119,14 @@ mod tests {
         let pf = static_failure_load(3.0, PI, 540e3, 1.04);
         assert!((pf - 3.0 * 540e3 * 1.04 * 1.04).abs() < 1e-6);
         assert!((static_failure_load(3.0, PI / 2.0, 540e3, 1.04) - 0.25 * pf).abs() < 1e-6);
+    }
+
+    #[test]
+    fn buckling_line_load_of_test_301_ice() {
+        // D = E h^3 / (12 (1 - nu^2)) = 1.520e8 N m; 2 sqrt(1025 * 9.81 * D) = 2.473 MN/m by hand.
+        let ice = BendingIce { thickness: 1.04, flexural_strength: 540e3, elastic_modulus: 1.474e9, poisson_ratio: 0.3, density: 910.0, water_density: 1025.0, gravity: 9.81 };
+        assert!((buckling_load(&ice, 1.0) - 2.473e6).abs() < 2e3, "{}", buckling_load(&ice, 1.0));
+        assert!((buckling_load(&ice, 3.0) - 3.0 * buckling_load(&ice, 1.0)).abs() < 1e-6);
     }
 
     #[test]

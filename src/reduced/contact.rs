@@ -64,6 +64,8 @@ pub struct Piece {
     pub flare: f64,
     /// Crushed area of the piece, m^2.
     pub area: f64,
+    /// Length of the piece along the waterline, m.
+    pub length: f64,
 }
 
 /// A contact zone (module header).
@@ -97,6 +99,10 @@ pub struct ZoneForce {
     pub moment: [f64; 3],
     /// Downward force on the ice, N (the bending load, seed 000 eq. 2.6).
     pub vertical_on_ice: f64,
+    /// Horizontal force on the ice normal to the hull, sum of FH, N (the in-plane load), and
+    /// the waterline length of the pieces that carry it, m.
+    pub horizontal_on_ice: f64,
+    pub loaded_length: f64,
     /// Normal relative velocity vn sin(phi) at the zone's first and last pieces, m/s
     /// (models.md 2 step 7), and the area-weighted mean.
     pub normal_speed_first: f64,
@@ -240,7 +246,7 @@ fn zone(k: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: (usize, Crossin
         let area = 0.5 * (slant_length(depths[i], g.flare, h) + slant_length(depths[i + 1], g.flare, h)) * (u1 - u0);
         max_depth = max_depth.max(depths[i + 1]);
         if area > 0.0 {
-            pieces.push(Piece { point: [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])], normal_h: g.normal_h, flare: g.flare, area });
+            pieces.push(Piece { point: [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])], normal_h: g.normal_h, flare: g.flare, area, length: u1 - u0 });
         }
     }
     let area = pieces.iter().map(|p| p.area).sum();
@@ -310,6 +316,8 @@ pub fn zone_force(zone: &Zone, ice: &ContactIce, waterline_height: f64, velocity
         out.moment[1] += r[2] * f[0] - r[0] * f[2];
         out.moment[2] += cross([r[0], r[1]], [f[0], f[1]]);
         out.vertical_on_ice += vertical;
+        out.horizontal_on_ice += horizontal;
+        out.loaded_length += piece.length;
         let vn_rel = vn * sin_phi;
         if weighted.2 == 0.0 {
             out.normal_speed_first = vn_rel;

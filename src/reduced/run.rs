@@ -223,6 +223,7 @@ fn summary(loaded: &LoadedCase, sim: &Simulation, info: &ShipInfo, w: &Window, w
             "steps": w.n,
         },
         "broken_pieces": pieces,
+        "buckling_failures": sim.breaks.iter().filter(|b| b.buckled).count(),
         "piece_area_mean_m2": mean_piece(|b| b.area),
         "piece_radius_mean_m": mean_piece(|b| b.radius),
         "characteristic_length_m": sim.params.ice.characteristic_length(),

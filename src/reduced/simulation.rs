@@ -75,6 +75,8 @@ pub struct ZoneResult {
     pub failure_load: f64,
     pub rate_number: f64,
     pub broken: bool,
+    /// Broken by in-plane buckling rather than bending.
+    pub buckled: bool,
 }
 
 /// The forces at one state.
@@ -114,6 +116,7 @@ pub struct BreakEvent {
     pub vertical_load: f64,
     pub failure_load: f64,
     pub rate_number: f64,
+    pub buckled: bool,
 }
 
 pub struct Simulation {
@@ -180,17 +183,24 @@ impl Simulation {
             let radius = radius.max((1.05 * reach + 0.5 * self.edge.spacing).min(MAX_CRACK_GROWTH * radius));
             let crack = self.edge.crack(zone.polyline, zone.entry_segment, zone.exit_segment, zone.centre, radius);
             let failure_load = bending::failure_load(p.criterion, &p.bending, &p.ice, crack.opening_angle, rate);
-            let broken = force.vertical_on_ice >= failure_load;
-            if broken && force.vertical_on_ice > 0.0 {
-                let cap = failure_load / force.vertical_on_ice;
+            let buckling_load = bending::buckling_load(&p.ice, force.loaded_length);
+            // Bending (seed 000) or in-plane buckling (`bending::buckling_load`), whichever the
+            // zone reaches first; the zone's force is capped at that failure.
+            let bending_cap = if force.vertical_on_ice > 0.0 { failure_load / force.vertical_on_ice } else { f64::INFINITY };
+            let buckling_cap = if force.horizontal_on_ice > 0.0 { buckling_load / force.horizontal_on_ice } else { f64::INFINITY };
+            let cap = bending_cap.min(buckling_cap);
+            let broken = cap <= 1.0;
+            let buckled = broken && buckling_cap < bending_cap;
+            if broken {
                 force.force.iter_mut().chain(force.moment.iter_mut()).for_each(|f| *f *= cap);
-                force.vertical_on_ice = failure_load;
+                force.vertical_on_ice *= cap;
+                force.horizontal_on_ice *= cap;
             }
             for i in 0..3 {
                 out.ice[i] += force.force[i];
                 out.ice[i + 3] += force.moment[i];
             }
-            out.zones.push(ZoneResult { zone, force, crack, failure_load, rate_number: rate, broken });
+            out.zones.push(ZoneResult { zone, force, crack, failure_load, rate_number: rate, broken, buckled });
         }
         let u = v[SURGE];
         if let Some(c) = &p.clearing {
@@ -314,6 +324,7 @@ impl Simulation {
                 vertical_load: z.force.vertical_on_ice,
                 failure_load: z.failure_load,
                 rate_number: z.rate_number,
+                buckled: z.buckled,
             });
         }
     }

@@ -105,5 +105,10 @@ pub fn validate(root: &Path, name: &str, modes: Modes, settings: &Settings, repo
         tables.extend(t);
     }
     report::write(report_path, &tables, settings)?;
+    // A run that failed is in the report; the command still fails, so CI notices.
+    let failed = tables.iter().flat_map(|t| &t.rows).flatten().filter(|c| matches!(c, report::Cell::Text(t) if t.starts_with("failed"))).count();
+    if failed > 0 {
+        return Err(format!("{failed} validation run(s) failed (see {})", report_path.display()));
+    }
     Ok(tables)
 }
