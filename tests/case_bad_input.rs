@@ -288,7 +288,7 @@ fn hull_file_is_found_next_to_the_case_file() {
     let dir = std::env::temp_dir().join(format!("shipice_case_test_{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     std::fs::copy("meshes/uikku.stl", dir.join("hull.STL")).expect("hull file");
-    std::fs::write(dir.join("case.toml"), "[ship]\nhull_file = \"hull.STL\"\n").expect("case file");
+    std::fs::write(dir.join("case.toml"), "[ship]\nhull_file = \"hull.STL\"\ndraught = 9.5\n").expect("case file");
     let loaded = load(Some(&dir.join("case.toml")), &[]);
     std::fs::remove_dir_all(&dir).ok();
     let loaded = loaded.expect("hull next to the case file must be found");

@@ -41,6 +41,7 @@ thickness = {THICKNESS}
 [ship]
 speed = {SPEED}
 hull_file = "{}"
+draught = 1.9
 [fe]
 scenario = "ship"
 element_size = 0.5
@@ -51,8 +52,6 @@ form = "physical"
 [fe.sheet]
 length = 10.0
 width = 14.0
-[fe.ship]
-draught = 1.9
 [run]
 end_time = 0.6
 output_interval = 10.0

@@ -80,8 +80,9 @@ pub struct Ship {
     /// Hull surface mesh (STL or OBJ), relative to the case file's directory.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hull_file: Option<PathBuf>,
-    /// z of the waterline in hull-mesh axes, m; 0 = the parametric hull's design draught
-    /// (required with `hull_file`).
+    /// Draught T: depth of the keel (the hull's lowest point) below the waterline, m; 0 = the
+    /// parametric hull's design draught (MT Uikku 9.5 m, seed 002 Table 1); required with
+    /// `hull_file`. Both modes.
     pub draught: f64,
     /// Height of the centre of gravity above the keel, m; 0 = the metacentre less 0.1 B
     /// (GM_T = 0.1 B).
@@ -91,6 +92,25 @@ pub struct Ship {
     pub bollard_pull: f64,
     /// Open-water speed at the same power v_ow, m/s (net-thrust propulsion).
     pub open_water_speed: f64,
+}
+
+impl Ship {
+    /// The parametric hull named by `hull`.
+    pub fn particulars(&self) -> crate::hull::HullParticulars {
+        match self.hull {
+            HullName::Uikku => crate::hull::HullParticulars::uikku(),
+            HullName::TorVikingIi => crate::hull::HullParticulars::tor_viking_ii(),
+        }
+    }
+
+    /// The draught T in use: `draught`, or the parametric hull's design draught when 0.
+    pub fn draught_or_design(&self) -> f64 {
+        if self.draught > 0.0 {
+            self.draught
+        } else {
+            self.particulars().draught
+        }
+    }
 }
 
 impl Default for Ship {
@@ -210,7 +230,6 @@ pub struct Fe {
     pub plate: PlateScenario,
     pub cone: ConeScenario,
     pub sheet: SheetScenario,
-    pub ship: ShipScenario,
     pub contact: ContactSettings,
     /// Largest relative energy-balance error before the run stops with a diagnosis, -.
     pub max_energy_error: f64,
@@ -232,7 +251,6 @@ impl Default for Fe {
             plate: PlateScenario::default(),
             cone: ConeScenario::default(),
             sheet: SheetScenario::default(),
-            ship: ShipScenario::default(),
             contact: ContactSettings::default(),
             max_energy_error: 0.05,
             min_time_step_fraction: 1e-3,
@@ -252,7 +270,7 @@ pub enum Scenario {
     /// Ice cone crushed by a rigid plate: the ISO 19906 pressure-area check (see `ConeScenario`).
     Cone,
     /// A rigid hull towed into a floating ice sheet, level or with an open channel (see
-    /// `SheetScenario`, `ShipScenario`).
+    /// `SheetScenario`; the hull and its draught from `[ship]`).
     Ship,
 }
 
@@ -465,21 +483,6 @@ pub enum FarEdges {
     Fixed,
     /// No support: a floe of the sheet's size.
     Free,
-}
-
-/// The rigid hull of the `ship` scenario (`ship.hull_file` or the parametric MT Uikku).
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields, default)]
-pub struct ShipScenario {
-    /// Draught of the keel below the water level, m (seed 002 Table 1: Uikku tested at its
-    /// design draught 9.5 m).
-    pub draught: f64,
-}
-
-impl Default for ShipScenario {
-    fn default() -> Self {
-        Self { draught: 9.5 }
-    }
 }
 
 /// Penalty contact between the ice and rigid bodies.

@@ -3,7 +3,7 @@
 
 use super::error::CaseError;
 use super::origins::Origins;
-use super::schema::{Case, Dof, Fe, Mode, Propulsion, Reduced, Scenario, Ship};
+use super::schema::{Case, Dof, Fe, Propulsion, Reduced, Scenario, Ship};
 use std::path::Path;
 use Hi::{Le, Lt};
 use Lo::{Ge, Gt};
@@ -177,7 +177,6 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("fe.cone.speed", fe.cone.speed, Ge(0.0), Hi::Any, "m/s"),
         ("fe.cone.plate_size", fe.cone.plate_size, Gt(0.0), Hi::Any, "m"),
         ("fe.sheet.bow_gap", fe.sheet.bow_gap, Ge(0.0), Hi::Any, "m"),
-        ("fe.ship.draught", fe.ship.draught, Gt(0.0), Le(50.0), "m"),
         // sqrt(f) < 2 keeps a node on its penalty spring stable; 1 is already stiff.
         ("fe.contact.penalty_factor", fe.contact.penalty_factor, Gt(0.0), Le(1.0), ""),
         ("fe.contact.decay", fe.contact.decay, Ge(0.0), Hi::Any, "s/m"),
@@ -244,8 +243,8 @@ fn ship_consistent(c: &Checker, case: &Case) -> Result<(), CaseError> {
         }
         Propulsion::Towed => {}
     }
-    if case.mode == Mode::Reduced && ship.hull_file.is_some() && ship.draught <= 0.0 {
-        let message = "ship.draught must be given (> 0, the waterline's z in the mesh's axes) with ship.hull_file in the reduced mode".to_string();
+    if ship.hull_file.is_some() && ship.draught <= 0.0 {
+        let message = "ship.draught must be given (> 0: the keel's depth below the waterline) with ship.hull_file".to_string();
         return Err(c.cross_error("ship.draught", "ship.hull_file", message));
     }
     Ok(())

@@ -209,11 +209,11 @@ pub fn sheet_extent(case: &Case, breadth: f64) -> (f64, f64) {
 }
 
 /// The rigid hull of the `ship` scenario in its own frame: `ship.hull_file`, else the parametric
-/// MT Uikku (`HullParticulars::uikku()`, default resolution, about 30,000 triangles).
-pub fn hull_surface(hull_path: Option<&Path>) -> Result<crate::hull::TriSurface, MeshError> {
+/// hull `ship.hull` (default resolution, about 30,000 triangles).
+pub fn hull_surface(ship: &crate::case::Ship, hull_path: Option<&Path>) -> Result<crate::hull::TriSurface, MeshError> {
     let surface = match hull_path {
         Some(path) => crate::hull::import(path),
-        None => crate::hull::generate(&crate::hull::HullParticulars::uikku(), crate::hull::HullResolution::default()),
+        None => crate::hull::generate(&ship.particulars(), crate::hull::HullResolution::default()),
     };
     surface.map_err(|e| MeshError(format!("hull: {e}")))
 }
@@ -269,7 +269,7 @@ pub fn fore_shoulder_x(surface: &crate::hull::TriSurface) -> f64 {
 /// centred on the ship's path. Level ice (`channel.width_ratio` = 0) or two intact halves beside
 /// an open channel of width gamma B (seed 002 eq. 1; no broken ice in the channel, as in the
 /// seed). The far end and the outer sides are fixed in x and y (`fe.sheet.far_edges`); the ice
-/// edge and the channel edges are free. The hull, keel `fe.ship.draught` below the water level,
+/// edge and the channel edges are free. The hull, keel `ship.draught` below the water level,
 /// centred on y = 0, starts with its foremost point in the ice's depth band and outside the
 /// channel (the first point to meet the ice, seed 002: contact within 1 s) `fe.sheet.bow_gap`
 /// before the ice edge and is towed at `ship.speed` along +x (prescribed motion, seed 002
@@ -277,7 +277,7 @@ pub fn fore_shoulder_x(surface: &crate::hull::TriSurface) -> f64 {
 /// needs a closed surface; the contact search only visits ice nodes inside the hull's bounding
 /// box and hull vertices inside the ice's, so the parts away from the ice cost little).
 fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
-    let surface = hull_surface(hull_path)?;
+    let surface = hull_surface(&case.ship, hull_path)?;
     let (lo, hi) = surface.bounds();
     let breadth = hi[1] - lo[1];
     let (h, es) = (case.ice.thickness, case.fe.element_size);
@@ -309,10 +309,11 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
         mesh.node_sets.insert("far_edges".into(), edges.clone());
         velocity_bcs.push(VelocityBc { name: "far_edges".into(), nodes: edges, components: [true, true, false], velocity: [0.0; 3], ramp_time: 0.0 });
     }
-    // World z -> hull frame: the keel (lowest point) sits fe.ship.draught below the water level.
-    let to_hull = case.fe.ship.draught + lo[2] - case.water.level;
+    // World z -> hull frame: the keel (lowest point) sits ship.draught below the water level.
+    let draught = case.ship.draught_or_design();
+    let to_hull = draught + lo[2] - case.water.level;
     let fore = foremost_x_in_band(&surface, z_bottom + to_hull, z_bottom + h + to_hull, 0.5 * channel)
-        .ok_or_else(|| MeshError(format!("hull: no part of the hull meets the ice (fe.ship.draught = {}, channel {channel:.2} m wide)", case.fe.ship.draught)))?;
+        .ok_or_else(|| MeshError(format!("hull: no part of the hull meets the ice (ship.draught = {draught}, channel {channel:.2} m wide)")))?;
     let position = [-case.fe.sheet.bow_gap - fore, 0.0, -to_hull];
     let mut hull = RigidBody::from_surface(HULL, &surface, position).map_err(|e| MeshError(e.to_string()))?;
     hull.velocity = [case.ship.speed, 0.0, 0.0];

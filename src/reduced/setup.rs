@@ -13,9 +13,9 @@ use super::edge::IceEdge;
 use super::hull_line::HullLine;
 use super::ship::{MassInput, ShipModel, ShipState, SURGE};
 use super::simulation::{Clearing, Params, Simulation, Thrust};
-use crate::case::{Bending, Crushing, HullName, LoadedCase, Propulsion};
+use crate::case::{Bending, Crushing, LoadedCase, Propulsion};
 use crate::empirical::{attained_speed, lindqvist, riska, LindqvistInput, LindqvistResistance, RiskaInput};
-use crate::hull::{self, HullParticulars, HullResolution, TriSurface};
+use crate::hull::{self, HullResolution, TriSurface};
 
 /// Ship advance per step of the automatic time step (`reduced.time_step = 0`), m: a tenth of
 /// the default edge spacing, so that a crushing phase spans tens of steps.
@@ -50,19 +50,15 @@ pub struct Setup {
     pub info: ShipInfo,
 }
 
+/// The hull surface and the z of its waterline in the mesh's axes (keel + `ship.draught`).
 fn surface(loaded: &LoadedCase) -> Result<(TriSurface, f64), String> {
     let ship = &loaded.case.ship;
-    if let Some(path) = loaded.hull_path() {
-        let s = hull::import(&path).map_err(|e| format!("ship.hull_file {}: {e}", path.display()))?;
-        return Ok((s, ship.draught));
-    }
-    let p = match ship.hull {
-        HullName::Uikku => HullParticulars::uikku(),
-        HullName::TorVikingIi => HullParticulars::tor_viking_ii(),
+    let s = match loaded.hull_path() {
+        Some(path) => hull::import(&path).map_err(|e| format!("ship.hull_file {}: {e}", path.display()))?,
+        None => hull::generate(&ship.particulars(), HullResolution::default()).map_err(|e| format!("ship.hull: {e}"))?,
     };
-    let s = hull::generate(&p, HullResolution::default()).map_err(|e| format!("ship.hull: {e}"))?;
-    let draught = if ship.draught > 0.0 { ship.draught } else { p.draught };
-    Ok((s, draught))
+    let keel = s.bounds().0[2];
+    Ok((s, keel + ship.draught_or_design()))
 }
 
 /// Builds the simulation (module header).
