@@ -28,7 +28,7 @@
 //!   downward; on the hull the opposite, and fH along the waterline against the sliding.
 
 use super::edge::IceEdge;
-use super::geometry::{cross, dist, dot, left, point_segment_distance, sub, Pose, P2};
+use super::geometry::{cross, dist, dot, left, nearest_on_segment, point_segment_distance, sub, Pose, P2};
 use super::hull_line::{Crossing, HullLine};
 
 /// How the crushing pressure is found.
@@ -220,20 +220,16 @@ fn zone(k: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: (usize, Crossin
         }
     }
     for &c in &chain[1..chain.len() - 1] {
-        let mut best = (f64::INFINITY, 0usize, 0.0);
+        let mut best = (f64::INFINITY, 0usize, 0.0, c);
         for i in 0..arc.len() - 1 {
-            let (a, b) = (arc[i].0, arc[i + 1].0);
-            let ab = sub(b, a);
-            let l2 = dot(ab, ab);
-            let t = if l2 > 0.0 { (dot(sub(c, a), ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
-            let d = dist(c, [a[0] + t * ab[0], a[1] + t * ab[1]]);
+            let (t, foot) = nearest_on_segment(c, arc[i].0, arc[i + 1].0);
+            let d = dist(c, foot);
             if d < best.0 {
-                best = (d, i, t);
+                best = (d, i, t, foot);
             }
         }
-        let (d, i, t) = best;
-        let (a, b) = (arc[i].0, arc[i + 1].0);
-        samples.push((piece_start[i] + t * dist(a, b), [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])], arc[i].1, d));
+        let (d, i, t, foot) = best;
+        samples.push((piece_start[i] + t * dist(arc[i].0, arc[i + 1].0), foot, arc[i].1, d));
     }
     samples.sort_by(|x, y| x.0.total_cmp(&y.0));
     let depths: Vec<f64> = samples.iter().map(|s| s.3).collect();

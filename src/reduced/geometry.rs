@@ -74,12 +74,18 @@ pub fn segment_intersection(p0: P2, p1: P2, q0: P2, q1: P2) -> Option<(f64, f64)
     ((0.0..1.0).contains(&t) && (0.0..1.0).contains(&u)).then_some((t, u))
 }
 
-/// Distance from point p to segment a->b.
-pub fn point_segment_distance(p: P2, a: P2, b: P2) -> f64 {
+/// The point of segment a->b nearest to p, as (parameter t in [0, 1], point); t = 0 for a
+/// segment of zero length.
+pub fn nearest_on_segment(p: P2, a: P2, b: P2) -> (f64, P2) {
     let ab = sub(b, a);
     let l2 = dot(ab, ab);
     let t = if l2 > 0.0 { (dot(sub(p, a), ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
-    dist(p, add(a, scale(ab, t)))
+    (t, add(a, scale(ab, t)))
+}
+
+/// Distance from point p to segment a->b.
+pub fn point_segment_distance(p: P2, a: P2, b: P2) -> f64 {
+    dist(p, nearest_on_segment(p, a, b).1)
 }
 
 /// Signed area of a closed polygon (shoelace; positive counter-clockwise).

@@ -76,8 +76,8 @@ impl HullLine {
         let ny = ((hi[1] - lo[1]) / cell).floor() as usize + 1;
         let perimeter = segments.iter().map(|s| dist(s.a, s.b)).sum();
         let mut line = HullLine { segments, lo, hi, perimeter, cell, nx, ny, cells: vec![Vec::new(); nx * ny] };
-        for (i, s) in line.segments.clone().iter().enumerate() {
-            let (i0, j0, i1, j1) = line.cell_range(s.a, s.b);
+        let ranges: Vec<_> = line.segments.iter().map(|s| line.cell_range(s.a, s.b)).collect();
+        for (i, &(i0, j0, i1, j1)) in ranges.iter().enumerate() {
             for j in j0..=j1 {
                 for ii in i0..=i1 {
                     line.cells[j * nx + ii].push(i as u32);

@@ -11,7 +11,7 @@
 use super::bending::{self, BendingConstants, BendingIce, Criterion};
 use super::contact::{self, ContactIce, Zone, ZoneForce};
 use super::edge::{Crack, IceEdge};
-use super::geometry::{add, dist, dot, scale, sub, Pose, P2};
+use super::geometry::{add, dist, dot, nearest_on_segment, scale, sub, Pose, P2};
 use super::hull_line::HullLine;
 use super::ship::{ShipModel, ShipState, SURGE, YAW};
 
@@ -278,8 +278,7 @@ impl Simulation {
                     if l2 == 0.0 {
                         continue;
                     }
-                    let t = (dot(sub(*node, w[0]), d) / l2).clamp(0.0, 1.0);
-                    let foot = add(w[0], scale(d, t));
+                    let foot = nearest_on_segment(*node, w[0], w[1]).1;
                     let dd = dist(*node, foot);
                     if dd < best.0 {
                         // The arc runs counter-clockwise round the hull: outward is its right.
