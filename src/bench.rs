@@ -1,7 +1,14 @@
-//! Throughput harness for `shipice bench fe` and benches/fe_step.rs: an elastic-plastic ice
-//! block (seed 002 Table 3 material, viscous FB hourglass 0.1, bulk viscosity 1.5/0.06) with
-//! its bottom fixed and its top driven down at 10 m/s, so that elements yield during the
-//! timed steps. The figure is element-cycles per second = elements * steps / wall time.
+//! Throughput harnesses.
+//!
+//! `shipice bench fe` and benches/fe_step.rs: an elastic-plastic ice block (seed 002 Table 3
+//! material, viscous FB hourglass 0.1, bulk viscosity 1.5/0.06) with its bottom fixed and its
+//! top driven down at 10 m/s, so that elements yield during the timed steps. The figure is
+//! element-cycles per second = elements * steps / wall time.
+//!
+//! `shipice bench reduced` and benches/reduced_step.rs: Tor Viking II self-propelled through
+//! level ice in the reduced mode with all six DOFs free (`REDUCED_CASE`). The figure is the
+//! real-time factor = simulated time / wall time on one thread (the reduced mode is serial);
+//! issue 3 asks for at least 1000.
 
 use std::time::Instant;
 
@@ -67,5 +74,68 @@ pub fn run_fe(elements: usize, steps: u64, threads: usize) -> Result<FeBenchResu
         wall_time_s: wall,
         ns_per_element_cycle: 1e9 * wall / cycles,
         element_share: (sim.timing.elements_s - elements0) / (sim.timing.steps_s - steps0).max(1e-12),
+    })
+}
+
+/// The reduced-mode benchmark case: validation/tor_viking/tor_viking.toml (0.6 m ice, net
+/// thrust) with all six DOFs free and no output.
+pub const REDUCED_CASE: &str = r#"
+title = "bench: Tor Viking II, 0.6 m level ice, self-propelled, 6 DOF"
+mode = "reduced"
+[ice]
+thickness = 0.6
+flexural_strength = 500000.0
+crushing_strength = 2300000.0
+elastic_modulus = 5000000000.0
+[ship]
+hull = "tor_viking_ii"
+propulsion = "net_thrust"
+bollard_pull = 2.0e6
+open_water_speed = 8.23
+speed = 3.0
+[reduced]
+free_dofs = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+"#;
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ReducedBenchResult {
+    /// Simulated time / wall time of the stepping, -.
+    pub real_time_factor: f64,
+    pub simulated_time_s: f64,
+    pub wall_time_s: f64,
+    pub steps: u64,
+    pub time_step_s: f64,
+    pub us_per_step: f64,
+    /// Mean iterations per step of the per-step indentation-force iteration (seed 001).
+    pub iterations_per_step: f64,
+    pub travel_in_ice_m: f64,
+    pub broken_pieces: usize,
+    pub final_speed_m_s: f64,
+}
+
+/// Times the reduced mode on `REDUCED_CASE` until the stem is `distance` m into the ice.
+pub fn run_reduced(distance: f64) -> Result<ReducedBenchResult, String> {
+    let loaded = crate::case::load_str(REDUCED_CASE, "<bench reduced>", &[]).map_err(|e| e.to_string())?;
+    let mut sim = crate::reduced::setup::build(&loaded)?.sim;
+    let (mut steps, mut iterations) = (0u64, 0usize);
+    let limit = 100.0 * distance / loaded.case.ship.speed;
+    let start = Instant::now();
+    while sim.travel_in_ice(&sim.state) < distance && sim.time < limit {
+        sim.step().map_err(|e| e.to_string())?;
+        steps += 1;
+        iterations += sim.iterations;
+    }
+    let wall = start.elapsed().as_secs_f64();
+    Ok(ReducedBenchResult {
+        real_time_factor: sim.time / wall,
+        simulated_time_s: sim.time,
+        wall_time_s: wall,
+        steps,
+        time_step_s: sim.params.dt,
+        us_per_step: 1e6 * wall / steps.max(1) as f64,
+        iterations_per_step: iterations as f64 / steps.max(1) as f64,
+        travel_in_ice_m: sim.travel_in_ice(&sim.state),
+        broken_pieces: sim.breaks.len(),
+        final_speed_m_s: sim.state.velocity[0],
     })
 }

@@ -86,6 +86,14 @@ enum BenchWhat {
         #[arg(long)]
         json: bool,
     },
+    /// Reduced-mode real-time factor: Tor Viking II self-propelled in level ice, 6 DOF free.
+    Reduced {
+        /// Stem travel into the ice, m.
+        #[arg(long, default_value_t = 300.0)]
+        distance: f64,
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 /// Exit status of a run stopped by the numerical watchdog (partial results kept).
@@ -138,6 +146,20 @@ fn main() -> ExitCode {
                 Err(e) => fail(&e),
             }
         }
+        Command::Bench { what: BenchWhat::Reduced { distance, json } } => match shipice::bench::run_reduced(distance) {
+            Ok(r) if json => {
+                println!("{}", serde_json::to_string(&r).unwrap_or_default());
+                ExitCode::SUCCESS
+            }
+            Ok(r) => {
+                println!(
+                    "reduced mode, Tor Viking II in 0.6 m level ice, 6 DOF, net thrust: {:.1} s simulated ({:.0} m into the ice, {} pieces, {:.2} m/s at the end) in {:.3} s wall on one thread: {:.0} x real time ({} steps of {:.3} s, {:.1} us per step, {:.2} iterations per step)",
+                    r.simulated_time_s, r.travel_in_ice_m, r.broken_pieces, r.final_speed_m_s, r.wall_time_s, r.real_time_factor, r.steps, r.time_step_s, r.us_per_step, r.iterations_per_step
+                );
+                ExitCode::SUCCESS
+            }
+            Err(e) => fail(&e),
+        },
     }
 }
 
@@ -206,6 +228,7 @@ fn finish(result: Result<serde_json::Value, shipice::fe::run::RunError>, out: &s
                 s["steps"], s["simulated_time_s"].as_f64().unwrap_or(0.0), s["wall_time_s"].as_f64().unwrap_or(0.0),
                 s["eroded_elements"], s["elements"], 100.0 * s["energy_error"].as_f64().unwrap_or(0.0)
             );
+            print_fe_resistance(&s);
             println!("  results: {0}/results.h5, {0}/results.xdmf, {0}/summary.json", out.display());
             ExitCode::SUCCESS
         }
@@ -218,5 +241,29 @@ fn finish(result: Result<serde_json::Value, shipice::fe::run::RunError>, out: &s
             ExitCode::from(EXIT_INTERRUPTED)
         }
         Err(e) => fail(&e),
+    }
+}
+
+/// An FE ship run's ice resistance, with the reduced mode and the closed forms beside it.
+fn print_fe_resistance(s: &serde_json::Value) {
+    let kn = |v: &serde_json::Value| v.as_f64().map(|v| format!("{:.0} kN", v / 1e3)).unwrap_or_else(|| "n/a".into());
+    if s["ice_resistance_mean_N"].is_null() {
+        return;
+    }
+    let w = &s["ice_resistance_window_s"];
+    println!(
+        "  ice resistance mean {} (bow {}, rest of hull {}), std {}, max {} over {:.1}-{:.1} s",
+        kn(&s["ice_resistance_mean_N"]), kn(&s["ice_resistance_bow_mean_N"]), kn(&s["ice_resistance_rest_mean_N"]),
+        kn(&s["ice_resistance_std_N"]), kn(&s["ice_resistance_max_N"]), w[0].as_f64().unwrap_or(f64::NAN), w[1].as_f64().unwrap_or(f64::NAN)
+    );
+    let r = &s["reduced"];
+    if let Some(e) = r["error"].as_str() {
+        println!("  beside it: the reduced mode did not run: {e}");
+    } else if !r.is_null() {
+        println!(
+            "  beside it: reduced mode {} (breaking {}, submersion {}; results in reduced/), Lindqvist (1989) {}, Riska et al. (1997) {}",
+            kn(&r["ice_resistance_mean_N"]), kn(&r["breaking_resistance_mean_N"]), kn(&r["submersion_resistance_mean_N"]),
+            kn(&r["empirical"]["lindqvist_total_N"]), kn(&r["empirical"]["riska_N"])
+        );
     }
 }

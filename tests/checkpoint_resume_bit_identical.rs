@@ -1,7 +1,7 @@
 //! Checkpoint / restart (issue 7, docs/checkpoint-restart.md):
 //! - in-process: a simulation snapshotted after n steps, sent through postcard and restored
 //!   into a fresh simulation of the same case, takes the next steps bit-identically to the
-//!   uninterrupted one (plate with water and supports; cone with rigid contact, friction,
+//!   uninterrupted one (the plate of sweeps/plate_bending.toml with water and supports; cone with rigid contact, friction,
 //!   erosion and ice-ice self-contact, the snapshot taken after elements have eroded);
 //! - CLI: `run --checkpoint-every` then `resume` rewrites results.h5 byte for byte, and its
 //!   datasets equal those of a run without checkpoints bit for bit (h5py, unless
@@ -18,6 +18,7 @@ use shipice::fe::scenario;
 use shipice::fe::solver::Simulation;
 
 const CONE: &str = "validation/cone_indentation/cone.toml";
+const PLATE: &str = "sweeps/plate_bending.toml";
 
 fn cone_sets() -> Vec<String> {
     ["fe.element_size=0.4", "run.end_time=0.1", "fe.contact.self_contact=true"].map(String::from).to_vec()
@@ -73,7 +74,7 @@ fn snapshot_restore_matches(loaded: &case::LoadedCase, before: usize, after: usi
 
 #[test]
 fn restored_snapshot_steps_bit_identically_in_process() {
-    let plate = case::load(None, &[]).unwrap();
+    let plate = case::load(Some(Path::new(PLATE)), &[]).unwrap();
     snapshot_restore_matches(&plate, 300, 300);
     let cone = case::load(Some(Path::new(CONE)), &cone_sets()).unwrap();
     let eroded = snapshot_restore_matches(&cone, 1100, 200);
@@ -152,7 +153,7 @@ fn resume_reproduces_the_run(name: &str, case_args: &[&str], every: &str) {
 
 #[test]
 fn resume_of_the_plate_case_reproduces_results_h5() {
-    resume_reproduces_the_run("plate", &["--set", "run.end_time=0.1"], "0.06");
+    resume_reproduces_the_run("plate", &[PLATE, "--set", "run.end_time=0.1"], "0.06");
 }
 
 #[test]
@@ -167,7 +168,7 @@ fn resume_of_the_cone_case_with_contact_and_erosion_reproduces_results_h5() {
 fn sigterm_writes_a_checkpoint_that_resume_completes() {
     let out = scratch("sigterm");
     let child = Command::new(env!("CARGO_BIN_EXE_shipice"))
-        .args(["run", "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=0.6"])
+        .args(["run", PLATE, "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=0.6"])
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -206,7 +207,7 @@ fn damaged_or_misfitting_checkpoints_are_refused() {
     let o = shipice(&["resume", dir.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("checkpoint.bin: cannot read the checkpoint"), "{}", String::from_utf8_lossy(&o.stderr));
-    ok(&shipice(&["run", "--quiet", "--out", dir.to_str().unwrap(), "--set", "run.end_time=0.01", "--checkpoint-every", "0.005"]));
+    ok(&shipice(&["run", PLATE, "--quiet", "--out", dir.to_str().unwrap(), "--set", "run.end_time=0.01", "--checkpoint-every", "0.005"]));
     let path = dir.join("checkpoint.bin");
     let good = std::fs::read(&path).unwrap();
     let mut bad = good.clone();
@@ -220,8 +221,8 @@ fn damaged_or_misfitting_checkpoints_are_refused() {
     let o = shipice(&["resume", dir.to_str().unwrap()]);
     assert!(!o.status.success() && !String::from_utf8_lossy(&o.stderr).contains("panicked"));
     // A state of another case (more elements) does not fit.
-    let plate = case::load(None, &[]).unwrap();
-    let finer = case::load(None, &["fe.layers=3".to_string()]).unwrap();
+    let plate = case::load(Some(Path::new(PLATE)), &[]).unwrap();
+    let finer = case::load(Some(Path::new(PLATE)), &["fe.layers=3".to_string()]).unwrap();
     let state = simulation(&plate).snapshot();
     let err = simulation(&finer).restore(state).unwrap_err().to_string();
     assert!(err.starts_with("the checkpoint does not fit its case:") && err.contains("node positions"), "{err}");

@@ -1,6 +1,7 @@
 //! End-to-end behaviour of the `shipice` binary (DEVELOPERS.md "Bad input" and issue 2):
 //! - `run` with no case runs the embedded default case and writes results.h5, results.xdmf
-//!   and summary.json (status "completed", energy error below 1 %);
+//!   and summary.json (status "completed", energy error below 1 %), and the reduced-mode run
+//!   for the same condition beside it (OUT/reduced/summary.json, its mean in summary.json);
 //! - `--set` overrides reach the run (the resolved case in results.h5 carries them);
 //! - bad input (unknown key, negative thickness, zero element size, a missing file) exits
 //!   non-zero with a message naming the key and the file and line, and never panics;
@@ -51,6 +52,14 @@ fn default_case_runs_and_writes_results() {
     assert!((s["simulated_time_s"].as_f64().unwrap() - 0.1).abs() < 1e-9);
     assert!(s["energy_error"].as_f64().unwrap() < 0.01);
     assert!(s["steps"].as_u64().unwrap() > 100);
+    // The default case is the FE ship scenario with the reduced mode beside it (fe.compare_reduced).
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("beside it: reduced mode"), "{stdout}");
+    let reduced = &s["reduced"];
+    assert!(reduced["ice_resistance_mean_N"].as_f64().unwrap() > 0.0, "{reduced}");
+    let r = summary(&out.join("reduced"));
+    assert_eq!((r["mode"].as_str(), r["status"].as_str()), (Some("reduced"), Some("completed")));
+    assert_eq!(r["ice_resistance_mean_N"], reduced["ice_resistance_mean_N"]);
 }
 
 #[test]

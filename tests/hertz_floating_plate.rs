@@ -56,6 +56,12 @@
 //!    measured 3e-6 h. Default time-step scale and watchdog (both limitations found while
 //!    writing this test are fixed: the free-brick step modulus and the running energy scale);
 //!    the balance is also checked against the gravity work (2.9e-5 J against 2.2e4 J measured).
+//!
+//! 3. Eroded ice still floats (docs/fe-model.md "Water"): the same block at its draught, its
+//!    four elements eroded after set-up (mass left on the nodes; a fixed brick elsewhere keeps
+//!    the model alive). Each eroded element keeps the buoyancy of its initial volume over the
+//!    current vertical extent of its nodes, so the loose nodes stay at the draught: asserted
+//!    within 1 % of h after 2 s (without that buoyancy they fall freely, 19.6 m in 2 s).
 
 use shipice::fe::element::{HourglassForm, KernelParams};
 use shipice::fe::material::Elastic;
@@ -290,4 +296,43 @@ fn floating_block_rises_to_equilibrium_draught() {
     assert!((d - ideal).abs() < 0.01 * h, "draught {d} vs {ideal}");
     assert!(vmax < 1e-3, "not at rest: {vmax}");
     assert!(worst_imbalance < 1e-6 * gravity_work, "energy imbalance {worst_imbalance} J");
+}
+
+#[test]
+fn eroded_block_keeps_its_buoyancy() {
+    let (rho_w, rho_i, h) = (1025.0, 910.0, 1.0);
+    let ideal = rho_i * h / rho_w;
+    let mut mesh = mesh::block([0.0, 0.0, -ideal], [2.0, 2.0, h], [2, 2, 1]).unwrap();
+    let bottom = mesh.nodes_where(|q| (q[2] + ideal).abs() < 1e-9);
+    // A separate brick in the air, held fixed, stays alive so that the solver keeps stepping
+    // once the block has eroded.
+    mesh.append(&mesh::block([10.0, 0.0, 5.0], [1.0, 1.0, 1.0], [1, 1, 1]).unwrap());
+    let pedestal = mesh.nodes_where(|q| q[0] >= 10.0);
+    let model = Model {
+        mesh,
+        material: MaterialModel::Elastic(Elastic { bulk: 5.26e9, shear: 2.2e9 }),
+        density: rho_i,
+        kernel: KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
+        time_step_scale: 0.9,
+        gravity: [0.0, 0.0, -GRAV],
+        water: Some(Water { density: rho_w, level: 0.0, gravity: GRAV, drag_coefficient: 1.0 }),
+        velocity_bcs: vec![VelocityBc::fixed("pedestal", pedestal)],
+        loads: vec![],
+        mass_damping: (rho_w * GRAV / (rho_i * h)).sqrt(),
+        initial_velocity: [0.0; 3],
+    };
+    let mut sim = Simulation::new(model, 1).unwrap();
+    // Erode the block's four elements (as a failure would: alive = false, mass kept on the nodes).
+    for st in sim.elements.iter_mut().take(4) {
+        st.mp.failed = true;
+        st.alive = false;
+    }
+    while sim.time < 2.0 {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+    }
+    let draught = -bottom.iter().map(|&n| sim.x[n as usize][2]).sum::<f64>() / bottom.len() as f64;
+    let lowest = bottom.iter().map(|&n| sim.x[n as usize][2]).fold(f64::INFINITY, f64::min);
+    println!("eroded block after {:.2} s ({} steps): draught {draught:.6} m vs {ideal:.6} m, lowest bottom node z = {lowest:.6} m", sim.time, sim.steps);
+    assert!(sim.elements.iter().take(4).all(|e| !e.alive) && sim.elements[4].alive);
+    assert!((draught - ideal).abs() < 0.01 * h, "draught {draught} vs {ideal}");
 }

@@ -252,6 +252,8 @@ fn a_near_vertical_side_fails_by_in_plane_buckling() {
         assert!(uncapped.horizontal_on_ice >= pb && uncapped.horizontal_on_ice - pb <= rise && rise < 0.01 * pb);
         assert!((z.force.horizontal_on_ice - pb).abs() < 1e-9 * pb, "capped FH {} vs Pb {pb}", z.force.horizontal_on_ice);
         assert!(z.force.vertical_on_ice < z.failure_load);
+        // The break records the mode that failed it: the in-plane load and the buckling load.
+        assert!((s.breaks[0].failure_load - pb).abs() < 1e-9 * pb && (s.breaks[0].load - pb).abs() < 1e-9 * pb, "{:?}", s.breaks[0]);
         return;
     }
     panic!("no buckling in 2000 steps (last FH {previous:.3e} N)");

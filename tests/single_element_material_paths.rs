@@ -57,7 +57,7 @@ const EPF: f64 = 0.35;
 const PRF: f64 = -4.0e6;
 
 fn ice() -> ElasticPlasticFailure {
-    ElasticPlasticFailure { bulk: K, shear: G, yield_stress: SIGMA_Y, hardening: 0.0, failure_strain: EPF, cutoff_pressure: PRF }
+    ElasticPlasticFailure { bulk: K, shear: G, yield_stress: SIGMA_Y, hardening: 0.0, failure_strain: EPF, cutoff_pressure: PRF, tensile_strength: f64::INFINITY }
 }
 
 /// One unit cube; node i gets the velocity grad . (x_i - centre), one BC per node (so that
@@ -302,4 +302,52 @@ fn elastic_general_motion_and_back_conserves_energy() {
     assert!(worst < 0.01, "energy error {worst}");
     assert!(worst_abs < 0.01 * peak_internal, "energy imbalance {worst_abs} J");
     assert!(back < 1e-12, "not back at the start: {back}");
+}
+
+/// (e) The optional principal-stress trigger (`tensile_strength`, LS-DYNA *MAT_ADD_EROSION
+/// SIGP1; a deviation from seed 002, docs/fe-model.md): uniaxial stress in tension along a
+/// direction rotated off the axes (stretch e along n = (1, 1, 1)/sqrt 3, lateral contraction
+/// -nu e, so sigma = E e n n), below yield since sigma_t = 0.54 MPa < sigma_y. The element must
+/// erode in the step its largest principal stress reaches sigma_t, at sigma_t within 1 % (the
+/// stress grows by E * 1e-3 /s * dt, about 1 kPa = 0.2 %, per step), and not before; the same
+/// path without the trigger stays elastic (the seed 002 card has no tension limit below
+/// 12 MPa uniaxial, -3 PRF).
+#[test]
+fn uniaxial_tension_erodes_at_the_principal_stress_limit() {
+    let sigma_t = 0.54e6;
+    let nu = (3.0 * K - 2.0 * G) / (6.0 * K + 2.0 * G);
+    let e_mod = 9.0 * K * G / (3.0 * K + G);
+    let rate = 1e-3;
+    let n = [1.0 / 3f64.sqrt(); 3];
+    // D = rate ((1 + nu) n n - nu I): stretch along n, contraction -nu rate across it.
+    let grad: [[f64; 3]; 3] = std::array::from_fn(|a| std::array::from_fn(|b| rate * ((1.0 + nu) * n[a] * n[b] - if a == b { nu } else { 0.0 })));
+    for limit in [sigma_t, f64::INFINITY] {
+        let mat = ElasticPlasticFailure { tensile_strength: limit, ..ice() };
+        let mut sim = Simulation::new(model(MaterialModel::ElasticPlasticFailure(mat), grad, true), 1).unwrap();
+        let mut sigma_before = 0.0;
+        let mut at_failure = None;
+        while sim.time < 1.2 * sigma_t / (e_mod * rate) {
+            let result = sim.step();
+            let st = &sim.elements[0];
+            // sigma along n from the strain: the uniaxial stress of the path.
+            let sigma = e_mod * rate * sim.time;
+            if !st.alive {
+                at_failure = Some((sigma, sigma_before, result));
+                break;
+            }
+            result.unwrap();
+            let s = st.mp.deviator;
+            let s1 = shipice::fe::material::largest_eigenvalue(&s) - st.mp.pressure;
+            assert!((s1 / sigma - 1.0).abs() < 0.01 || sigma < 1e3, "principal stress {s1} vs uniaxial {sigma}");
+            sigma_before = sigma;
+        }
+        match (limit.is_finite(), at_failure) {
+            (true, Some((sigma, before, result))) => {
+                println!("(e) eroded at sigma = {sigma:.5e} Pa ({:+.3} % of sigma_t), {before:.5e} the step before; {result:?}", 100.0 * (sigma / sigma_t - 1.0));
+                assert!(before < sigma_t && (sigma / sigma_t - 1.0).abs() < 0.01, "failure at {sigma} (before {before}) vs {sigma_t}");
+            }
+            (false, None) => println!("(e) without the trigger: intact at sigma = {sigma_before:.4e} Pa"),
+            (finite, failed) => panic!("limit finite {finite}: failure {failed:?}"),
+        }
+    }
 }

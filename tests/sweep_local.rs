@@ -1,5 +1,5 @@
-//! `shipice sweep` run locally (docs/sweep.md), on 2 x 2 cases of the embedded default case
-//! (the FE plate, run.end_time = 0.02 s, a fraction of a second each):
+//! `shipice sweep` run locally (docs/sweep.md), on 2 x 2 cases of the FE plate-bending case
+//! (sweeps/plate_bending.toml, run.end_time = 0.02 s, a fraction of a second each):
 //! - `--jobs 2` runs all four, each case directory holds a case.toml that `shipice run` loads,
 //!   and sweep.csv / sweep.json list every case as completed with its varied keys and the
 //!   summary scalars (nested ones flattened with dots);
@@ -44,6 +44,11 @@ fn column(header: &[String], name: &str) -> usize {
     header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {header:?}"))
 }
 
+/// The plate-bending base case, as the `base` line of a sweep file.
+fn plate_base() -> String {
+    format!("base = \"{}/sweeps/plate_bending.toml\"\n", env!("CARGO_MANIFEST_DIR"))
+}
+
 const SWEEP: &str = r#"# 2 x 2 FE plates
 [set]
 "run.end_time" = 0.02
@@ -56,7 +61,7 @@ const SWEEP: &str = r#"# 2 x 2 FE plates
 fn local_sweep_runs_resumes_and_collects() {
     let dir = scratch("local");
     let sweep = dir.join("plates.toml");
-    std::fs::write(&sweep, SWEEP).unwrap();
+    std::fs::write(&sweep, plate_base() + SWEEP).unwrap();
     let out = dir.join("out");
     let args = ["sweep", sweep.to_str().unwrap(), "--jobs", "2", "--out", out.to_str().unwrap()];
     let o = shipice(&args);
@@ -100,7 +105,7 @@ fn local_sweep_runs_resumes_and_collects() {
 fn failed_case_is_reported_and_others_run() {
     let dir = scratch("failed");
     let sweep = dir.join("s.toml");
-    std::fs::write(&sweep, "[set]\n\"run.end_time\" = 0.02\n[vary]\n\"fe.max_energy_error\" = [1e-12, 0.05]\n").unwrap();
+    std::fs::write(&sweep, plate_base() + "[set]\n\"run.end_time\" = 0.02\n[vary]\n\"fe.max_energy_error\" = [1e-12, 0.05]\n").unwrap();
     let out = dir.join("out");
     let o = shipice(&["sweep", sweep.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert!(!o.status.success(), "{}", text(&o));
@@ -145,7 +150,7 @@ fn bad_sweep_files_name_file_line_and_key() {
 fn slurm_script_without_running() {
     let dir = scratch("script");
     let sweep = dir.join("plates.toml");
-    std::fs::write(&sweep, format!("{SWEEP}[slurm]\npartition = \"long\"\nmem = \"1G\"\n")).unwrap();
+    std::fs::write(&sweep, format!("{}{SWEEP}[slurm]\npartition = \"long\"\nmem = \"1G\"\n", plate_base())).unwrap();
     let out = dir.join("out");
     let o = shipice(&["sweep", sweep.to_str().unwrap(), "--out", out.to_str().unwrap(), "--slurm", "--jobs", "3", "--partition", "debug"]);
     assert!(o.status.success(), "{}", text(&o));
@@ -164,7 +169,7 @@ fn interrupted_sweep_resumes() {
     use std::os::unix::process::CommandExt;
     let dir = scratch("interrupt");
     let sweep = dir.join("s.toml");
-    std::fs::write(&sweep, "[vary]\n\"run.end_time\" = [0.02, 0.3, 0.02]\n").unwrap();
+    std::fs::write(&sweep, plate_base() + "[vary]\n\"run.end_time\" = [0.02, 0.3, 0.02]\n").unwrap();
     let out = dir.join("out");
     let args = ["sweep", sweep.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "1"];
     // Case 1 is long enough to be interrupted. Its own process group, so that Ctrl-C (SIGINT to

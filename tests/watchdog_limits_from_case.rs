@@ -5,12 +5,15 @@
 
 use std::process::Command;
 
+/// The FE plate-bending case: its stable step shrinks as the root yields.
+const PLATE: &str = "sweeps/plate_bending.toml";
+
 #[test]
 fn time_step_collapse_limit_is_read_from_the_case() {
     let out = std::env::temp_dir().join(format!("shipice-watchdog-dt-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let o = Command::new(env!("CARGO_BIN_EXE_shipice"))
-        .args(["run", "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=0.05", "--set", "fe.min_time_step_fraction=0.99"])
+        .args(["run", PLATE, "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=0.05", "--set", "fe.min_time_step_fraction=0.99"])
         .output()
         .unwrap();
     let msg = String::from_utf8_lossy(&o.stderr);
@@ -23,6 +26,6 @@ fn time_step_collapse_limit_is_read_from_the_case() {
     assert!(s["error"].as_str().unwrap().contains("fe.min_time_step_fraction"));
     assert!(out.join("results.h5").is_file());
     // The default fraction lets the same run complete.
-    let o = Command::new(env!("CARGO_BIN_EXE_shipice")).args(["run", "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=0.05"]).output().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_shipice")).args(["run", PLATE, "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=0.05"]).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }

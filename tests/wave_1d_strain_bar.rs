@@ -162,6 +162,7 @@ fn plastic_wave_has_elastic_precursor_at_the_hel() {
         hardening: 0.0,
         failure_strain: 10.0,
         cutoff_pressure: -1e12,
+        tensile_strength: f64::INFINITY,
     };
     let mut sim = Simulation::new(model(MaterialModel::ElasticPlasticFailure(mat), v0), 1).unwrap();
     let mut precursor = Arrival::new(&sim, &STATIONS, 0.5 * v_hel);

@@ -17,7 +17,7 @@ pub use schema::*;
 use origins::Origins;
 use std::path::{Path, PathBuf};
 
-/// The embedded default case (the FE plate-bending demo).
+/// The embedded default case (MT Uikku in level ice, coarse FE with the reduced mode beside it).
 pub const DEFAULT_CASE_TOML: &str = include_str!("default.toml");
 
 /// Source name of the embedded default case in messages.
@@ -36,6 +36,12 @@ pub struct LoadedCase {
 }
 
 impl LoadedCase {
+    /// The same resolved case with further `--set`-style overrides applied (e.g. the reduced-mode
+    /// run beside an FE run); messages name the same source.
+    pub fn with_overrides(&self, sets: &[String]) -> Result<LoadedCase, CaseError> {
+        load_text(&self.resolved_toml, &self.source_name, self.base_dir.clone(), sets)
+    }
+
     /// `ship.hull_file` resolved against the case file's directory.
     pub fn hull_path(&self) -> Option<PathBuf> {
         self.case
@@ -186,13 +192,13 @@ mod tests {
         let case = &loaded.case;
         assert_eq!(loaded.source_name, "<default case>");
         assert_eq!(case.mode, Mode::Fe);
-        assert_eq!(case.ice.thickness, 1.0);
-        assert_eq!(case.fe.element_size, 0.5);
-        assert_eq!(case.fe.layers, 4);
-        assert_eq!(case.fe.plate, PlateScenario { push_speed: 2.0, ..PlateScenario::default() });
-        assert_eq!(case.run.end_time, 1.0);
-        assert_eq!(case.run.output_interval, 0.02);
-        assert_eq!(case.ice_density_fe(), 910.0);
+        assert_eq!(case.fe.scenario, Scenario::Ship);
+        assert_eq!(case.ice.thickness, 1.04);
+        assert_eq!(case.ship.speed, 1.0);
+        assert_eq!(case.fe.element_size, 2.0);
+        assert_eq!(case.fe.layers, 2);
+        assert!(case.fe.compare_reduced);
+        assert_eq!(case.run.end_time, 15.0);
     }
 
     #[test]

@@ -235,6 +235,9 @@ pub struct Fe {
     pub max_energy_error: f64,
     /// The run stops when the stable step falls below this fraction of the initial one, -.
     pub min_time_step_fraction: f64,
+    /// After a `ship` run, run the reduced mode for the same condition into OUT/reduced/ and
+    /// report its resistance beside the FE one.
+    pub compare_reduced: bool,
 }
 
 impl Default for Fe {
@@ -254,6 +257,7 @@ impl Default for Fe {
             contact: ContactSettings::default(),
             max_energy_error: 0.05,
             min_time_step_fraction: 1e-3,
+            compare_reduced: true,
         }
     }
 }
@@ -355,6 +359,18 @@ pub struct FeMaterial {
     pub failure_strain: f64,
     /// Failure (cut-off) pressure, Pa, <= 0; pressure is positive in compression.
     pub cutoff_pressure: f64,
+    /// Tensile failure: "none" (seed 002), or "flexural_strength": an element also fails when
+    /// its largest principal stress reaches ice.flexural_strength (n-1)/n, n = fe.layers.
+    pub tensile_failure: TensileFailure,
+}
+
+/// The third failure trigger of the FE ice (`fe.material.tensile_failure`).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TensileFailure {
+    #[default]
+    None,
+    FlexuralStrength,
 }
 
 impl Default for FeMaterial {
@@ -368,6 +384,7 @@ impl Default for FeMaterial {
             hardening_modulus: 0.0,
             failure_strain: 0.35,
             cutoff_pressure: -4.0e6,
+            tensile_failure: TensileFailure::None,
         }
     }
 }

@@ -9,6 +9,8 @@
 //! reconstructed in fe-algorithms.md section 1.2: radial return with linear hardening
 //! sigma_y = SIGY + ETAN eps_p (E_p = ETAN, the OpenRadioss reading of the card), and a failure
 //! latch when eps_p >= EPF or p <= PRF; after failure no deviatoric stress and no tension.
+//! An optional third trigger, the largest principal stress reaching a tensile strength
+//! (LS-DYNA *MAT_ADD_EROSION SIGP1), is a deviation from seed 002 (docs/fe-model.md).
 
 /// Symmetric tensor in Voigt order xx, yy, zz, xy, yz, zx (tensor shear components).
 pub type Sym = [f64; 6];
@@ -58,6 +60,21 @@ pub fn contract(a: &Sym, b: &Sym) -> f64 {
 #[inline(always)]
 pub fn von_mises(s: &Sym) -> f64 {
     (1.5 * contract(s, s)).sqrt()
+}
+
+/// Largest eigenvalue of a deviator (trace 0), in closed form: with J2 = s:s/2 and J3 = det s,
+/// s1 = 2 sqrt(J2/3) cos(theta), cos(3 theta) = (3 sqrt 3 / 2) J3 / J2^(3/2), theta in [0, pi/3]
+/// (the Lode angle form, e.g. Chen & Han, Plasticity for Structural Engineers, 1988, 2.3).
+#[inline]
+pub fn largest_eigenvalue(s: &Sym) -> f64 {
+    let j2 = 0.5 * contract(s, s);
+    if j2 <= 0.0 {
+        return 0.0;
+    }
+    let [xx, yy, zz, xy, yz, zx] = *s;
+    let j3 = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * zx) + zx * (xy * yz - yy * zx);
+    let c = (1.5 * 3f64.sqrt() * j3 / j2.powf(1.5)).clamp(-1.0, 1.0);
+    2.0 * (j2 / 3.0).sqrt() * (c.acos() / 3.0).cos()
 }
 
 #[inline(always)]
@@ -110,6 +127,9 @@ pub struct ElasticPlasticFailure {
     pub failure_strain: f64,
     /// PRF (<= 0): the element fails when p <= PRF (hydrostatic tension).
     pub cutoff_pressure: f64,
+    /// SIGP1: the element fails when its largest principal stress reaches this, Pa
+    /// (`f64::INFINITY`: never, the seed 002 card).
+    pub tensile_strength: f64,
 }
 
 impl ElasticPlasticFailure {
@@ -123,6 +143,7 @@ impl ElasticPlasticFailure {
             hardening: 0.0,
             failure_strain: 0.35,
             cutoff_pressure: -4.0e6,
+            tensile_strength: f64::INFINITY,
         }
     }
 }
@@ -148,7 +169,8 @@ impl Material for ElasticPlasticFailure {
             mp.plastic_strain += d_eps_p;
         }
         mp.pressure = p;
-        if mp.plastic_strain >= self.failure_strain || p <= self.cutoff_pressure {
+        let tension = self.tensile_strength.is_finite() && largest_eigenvalue(&mp.deviator) - p >= self.tensile_strength;
+        if mp.plastic_strain >= self.failure_strain || p <= self.cutoff_pressure || tension {
             mp.failed = true;
             mp.deviator = [0.0; 6];
             mp.pressure = p.max(0.0);
@@ -161,5 +183,31 @@ impl Material for ElasticPlasticFailure {
     }
     fn shear_modulus(&self) -> f64 {
         self.shear
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closed form against the eigenvalues of a rotated diagonal tensor: R diag(a, b, c) R^T
+    /// with a rotation of 0.7 rad about (1, 2, 2)/3 keeps its eigenvalues (a, b, c) = (3, -1, -2)
+    /// (a deviator); also a uniaxial deviator (2, -1, -1) and the zero tensor. Round-off: 1e-12.
+    #[test]
+    fn largest_eigenvalue_of_rotated_deviators() {
+        let axis = [1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0];
+        let (c, s) = (0.7f64.cos(), 0.7f64.sin());
+        let k = [[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]];
+        // Rodrigues: R = I + sin K + (1 - cos) K^2.
+        let r: [[f64; 3]; 3] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| (if i == j { 1.0 } else { 0.0 }) + s * k[i][j] + (1.0 - c) * (0..3).map(|m| k[i][m] * k[m][j]).sum::<f64>())
+        });
+        for (diag, expect) in [([3.0, -1.0, -2.0], 3.0), ([2.0, -1.0, -1.0], 2.0), ([1.0, 1.0, -2.0], 1.0)] {
+            let t = |i: usize, j: usize| (0..3).map(|m| r[i][m] * diag[m] * r[j][m]).sum::<f64>();
+            let sym = [t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(2, 0)];
+            let got = largest_eigenvalue(&sym);
+            assert!((got - expect).abs() < 1e-12, "{diag:?}: {got}");
+        }
+        assert_eq!(largest_eigenvalue(&[0.0; 6]), 0.0);
     }
 }

@@ -211,6 +211,9 @@ fn drive(
             "file": CHECKPOINT_FILE, "written": log.written, "time_s": log.time, "bytes": log.bytes, "write_s": log.write_s,
         });
     }
+    if failure.is_none() && !interrupted && loaded.case.fe.scenario == crate::case::Scenario::Ship && loaded.case.fe.compare_reduced {
+        summary["reduced"] = reduced_beside(loaded, out_dir);
+    }
     crate::io::write_summary(&out_dir.join("summary.json"), &summary)?;
     saved?;
     match failure {
@@ -239,6 +242,23 @@ fn save_checkpoint(
     let bytes = checkpoint::write(&out_dir.join(CHECKPOINT_FILE), &ck)?;
     *log = CheckpointLog { written: log.written + 1, time: sim.time, bytes, write_s: started.elapsed().as_secs_f64() };
     Ok(())
+}
+
+/// The reduced-mode result for the same condition (`fe.compare_reduced`), run into
+/// OUT/reduced/: its resistance keys, or the reason it could not run (the FE result stands).
+fn reduced_beside(loaded: &LoadedCase, out_dir: &Path) -> serde_json::Value {
+    let dir = out_dir.join("reduced");
+    match crate::reduced::run::beside_fe(loaded, &dir) {
+        Ok(r) => {
+            let keys = ["ice_resistance_mean_N", "ice_resistance_std_N", "ice_resistance_max_N", "breaking_resistance_mean_N", "submersion_resistance_mean_N", "steady_window", "empirical", "wall_time_s"];
+            let mut out = json!({ "results": "reduced/summary.json" });
+            for k in keys {
+                out[k] = r[k].clone();
+            }
+            out
+        }
+        Err(e) => json!({ "error": e.to_string() }),
+    }
 }
 
 fn report_progress(t: f64, end: f64, elapsed: f64) {

@@ -17,7 +17,7 @@
 
 use std::path::Path;
 
-use crate::case::{Case, Erosion, FarEdges, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
+use crate::case::{Case, TensileFailure, Erosion, FarEdges, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure};
@@ -42,7 +42,22 @@ pub fn material(case: &Case) -> MaterialModel {
             hardening: m.hardening_modulus,
             failure_strain: m.failure_strain,
             cutoff_pressure: m.cutoff_pressure,
+            tensile_strength: tensile_strength(case),
         }),
+    }
+}
+
+/// Principal-stress failure of the FE ice (`fe.material.tensile_failure`). With one-point
+/// bricks the stress is sampled at each element's centre; in linear bending of n layers the
+/// outer layer's centre sits at (n-1)/n of the half-thickness, so an element failing at
+/// sigma_f (n-1)/n makes the sheet fail when its extreme fibre reaches the flexural strength.
+pub fn tensile_strength(case: &Case) -> f64 {
+    match case.fe.material.tensile_failure {
+        TensileFailure::None => f64::INFINITY,
+        TensileFailure::FlexuralStrength => {
+            let n = case.fe.layers.max(2) as f64;
+            case.ice.flexural_strength * (n - 1.0) / n
+        }
     }
 }
 

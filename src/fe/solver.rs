@@ -725,9 +725,12 @@ fn element_loop<M: Material>(
                 let xe: [Vec3; 8] = std::array::from_fn(|k| x[hex[k] as usize]);
                 let ve: [Vec3; 8] = std::array::from_fn(|k| v[hex[k] as usize]);
                 let (dt_e, event) = element::step(mat, kernel, &xe, &ve, dt, st, f);
+                // An eroded element's mass stays on its nodes (LS-DYNA erosion), and so does its
+                // buoyancy: the crushed ice still floats (docs/fe-model.md, "Water").
                 *b = match water {
                     Some(w) if st.alive => w.nodal_buoyancy(&xe, st.volume),
-                    _ => 0.0,
+                    Some(w) => w.nodal_buoyancy(&xe, st.volume0),
+                    None => 0.0,
                 };
                 if dt_e < sum.dt_min {
                     sum.dt_min = dt_e;

@@ -25,7 +25,7 @@ const COLUMNS: [&str; 25] = [
     "pitch_velocity", "yaw_velocity", "ice_force_x", "ice_force_y", "ice_force_z", "ice_moment_x", "ice_moment_y",
     "ice_moment_z", "submersion_resistance", "thrust", "ice_resistance", "contact_zones", "contact_area", "iterations",
 ];
-const BREAK_COLUMNS: [&str; 9] = ["time", "x", "y", "radius", "opening_angle", "area", "vertical_load", "failure_load", "rate_number"];
+const BREAK_COLUMNS: [&str; 10] = ["time", "x", "y", "radius", "opening_angle", "area", "load", "failure_load", "rate_number", "buckled"];
 /// Wall seconds between rewrites of results.h5 during a run (and at the end).
 const WRITE_EVERY_S: f64 = 10.0;
 /// Most edge frames written; a finer `run.output_interval` is coarsened to end_time / this.
@@ -107,7 +107,7 @@ impl Output {
         let b: Vec<f64> = sim
             .breaks
             .iter()
-            .flat_map(|b| [b.time, b.centre[0], b.centre[1], b.radius, b.opening_angle, b.area, b.vertical_load, b.failure_load, b.rate_number])
+            .flat_map(|b| [b.time, b.centre[0], b.centre[1], b.radius, b.opening_angle, b.area, b.load, b.failure_load, b.rate_number, f64::from(u8::from(b.buckled))])
             .collect();
         let br = self.root.group_mut("breaks");
         br.set_attr("columns", Attr::Str(BREAK_COLUMNS.join(",")));
@@ -119,6 +119,24 @@ impl Output {
 
 /// Runs the case into `out_dir`; returns the summary written to summary.json.
 pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_json::Value, RunError> {
+    run_over(loaded, out_dir, progress, loaded.case.reduced.distance)
+}
+
+/// The reduced-mode result for the condition of an FE ship run (`fe.compare_reduced`): the
+/// same case with `mode = "reduced"`, run quietly into `out_dir` over `reduced.distance`, or,
+/// where that is 0, over 1.5 waterline lengths (the steady window opens at L/2, so it spans
+/// one ship length; the FE run itself covers only a few metres of travel).
+pub fn beside_fe(loaded: &LoadedCase, out_dir: &Path) -> Result<serde_json::Value, RunError> {
+    let reduced = loaded.with_overrides(&["mode=\"reduced\"".to_string()]).map_err(|e| RunError::Setup(e.to_string()))?;
+    let distance = match reduced.case.reduced.distance {
+        d if d > 0.0 => d,
+        _ => 1.5 * build(&reduced).map_err(RunError::Setup)?.info.length,
+    };
+    run_over(&reduced, out_dir, false, distance)
+}
+
+/// `run` until the stem has travelled `distance` into the ice (0: to `run.end_time`).
+fn run_over(loaded: &LoadedCase, out_dir: &Path, progress: bool, distance: f64) -> Result<serde_json::Value, RunError> {
     let wall = Instant::now();
     let case = &loaded.case;
     let setup = build(loaded).map_err(RunError::Setup)?;
@@ -128,7 +146,6 @@ pub fn run(loaded: &LoadedCase, out_dir: &Path, progress: bool) -> Result<serde_
     out.record(&sim);
     out.frame(&sim)?;
     out.write(&sim, out_dir)?;
-    let distance = case.reduced.distance;
     let end = if distance > 0.0 { 10.0 * (distance + case.reduced.start_gap) / case.ship.speed.max(0.01) } else { case.run.end_time };
     // In distance mode the frames are spaced for the time at the initial speed.
     let nominal_end = if distance > 0.0 { end / 10.0 } else { end };

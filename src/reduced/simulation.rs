@@ -72,7 +72,9 @@ pub struct ZoneResult {
     pub zone: Zone,
     pub force: ZoneForce,
     pub crack: Crack,
+    /// Bending failure load Pf, and in-plane buckling load of the loaded length, N.
     pub failure_load: f64,
+    pub buckling_load: f64,
     pub rate_number: f64,
     pub broken: bool,
     /// Broken by in-plane buckling rather than bending.
@@ -113,7 +115,9 @@ pub struct BreakEvent {
     pub radius: f64,
     pub opening_angle: f64,
     pub area: f64,
-    pub vertical_load: f64,
+    /// The zone's load in the mode that failed it (vertical for bending, horizontal for
+    /// buckling) and that mode's failure load, N.
+    pub load: f64,
     pub failure_load: f64,
     pub rate_number: f64,
     pub buckled: bool,
@@ -200,7 +204,7 @@ impl Simulation {
                 out.ice[i] += force.force[i];
                 out.ice[i + 3] += force.moment[i];
             }
-            out.zones.push(ZoneResult { zone, force, crack, failure_load, rate_number: rate, broken, buckled });
+            out.zones.push(ZoneResult { zone, force, crack, failure_load, buckling_load, rate_number: rate, broken, buckled });
         }
         let u = v[SURGE];
         if let Some(c) = &p.clearing {
@@ -320,8 +324,8 @@ impl Simulation {
                 radius: z.crack.radius,
                 opening_angle: z.crack.opening_angle,
                 area,
-                vertical_load: z.force.vertical_on_ice,
-                failure_load: z.failure_load,
+                load: if z.buckled { z.force.horizontal_on_ice } else { z.force.vertical_on_ice },
+                failure_load: if z.buckled { z.buckling_load } else { z.failure_load },
                 rate_number: z.rate_number,
                 buckled: z.buckled,
             });
