@@ -99,10 +99,12 @@ free_dofs = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
 
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct ReducedBenchResult {
-    /// Simulated time / wall time of the stepping, -.
+    /// Simulated time / median wall time of the stepping, -.
     pub real_time_factor: f64,
     pub simulated_time_s: f64,
+    /// Median over the repeats, s.
     pub wall_time_s: f64,
+    pub repeats: usize,
     pub steps: u64,
     pub time_step_s: f64,
     pub us_per_step: f64,
@@ -113,23 +115,33 @@ pub struct ReducedBenchResult {
     pub final_speed_m_s: f64,
 }
 
-/// Times the reduced mode on `REDUCED_CASE` until the stem is `distance` m into the ice.
-pub fn run_reduced(distance: f64) -> Result<ReducedBenchResult, String> {
+/// Times the reduced mode on `REDUCED_CASE` until the stem is `distance` m into the ice,
+/// `repeats` times (the runs are identical); the wall time reported is the median.
+pub fn run_reduced(distance: f64, repeats: usize) -> Result<ReducedBenchResult, String> {
     let loaded = crate::case::load_str(REDUCED_CASE, "<bench reduced>", &[]).map_err(|e| e.to_string())?;
-    let mut sim = crate::reduced::setup::build(&loaded)?.sim;
-    let (mut steps, mut iterations) = (0u64, 0usize);
     let limit = 100.0 * distance / loaded.case.ship.speed;
-    let start = Instant::now();
-    while sim.travel_in_ice(&sim.state) < distance && sim.time < limit {
-        sim.step().map_err(|e| e.to_string())?;
-        steps += 1;
-        iterations += sim.iterations;
+    let mut walls = Vec::new();
+    let mut last = None;
+    for _ in 0..repeats.max(1) {
+        let mut sim = crate::reduced::setup::build(&loaded)?.sim;
+        let (mut steps, mut iterations) = (0u64, 0usize);
+        let start = Instant::now();
+        while sim.travel_in_ice(&sim.state) < distance && sim.time < limit {
+            sim.step().map_err(|e| e.to_string())?;
+            steps += 1;
+            iterations += sim.iterations;
+        }
+        walls.push(start.elapsed().as_secs_f64());
+        last = Some((sim, steps, iterations));
     }
-    let wall = start.elapsed().as_secs_f64();
+    walls.sort_by(f64::total_cmp);
+    let wall = walls[walls.len() / 2];
+    let Some((sim, steps, iterations)) = last else { return Err("no run".into()) };
     Ok(ReducedBenchResult {
         real_time_factor: sim.time / wall,
         simulated_time_s: sim.time,
         wall_time_s: wall,
+        repeats: walls.len(),
         steps,
         time_step_s: sim.params.dt,
         us_per_step: 1e6 * wall / steps.max(1) as f64,

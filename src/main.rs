@@ -91,6 +91,9 @@ enum BenchWhat {
         /// Stem travel into the ice, m.
         #[arg(long, default_value_t = 300.0)]
         distance: f64,
+        /// Identical runs timed; the median is reported.
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
         #[arg(long)]
         json: bool,
     },
@@ -146,15 +149,15 @@ fn main() -> ExitCode {
                 Err(e) => fail(&e),
             }
         }
-        Command::Bench { what: BenchWhat::Reduced { distance, json } } => match shipice::bench::run_reduced(distance) {
+        Command::Bench { what: BenchWhat::Reduced { distance, repeats, json } } => match shipice::bench::run_reduced(distance, repeats) {
             Ok(r) if json => {
                 println!("{}", serde_json::to_string(&r).unwrap_or_default());
                 ExitCode::SUCCESS
             }
             Ok(r) => {
                 println!(
-                    "reduced mode, Tor Viking II in 0.6 m level ice, 6 DOF, net thrust: {:.1} s simulated ({:.0} m into the ice, {} pieces, {:.2} m/s at the end) in {:.3} s wall on one thread: {:.0} x real time ({} steps of {:.3} s, {:.1} us per step, {:.2} iterations per step)",
-                    r.simulated_time_s, r.travel_in_ice_m, r.broken_pieces, r.final_speed_m_s, r.wall_time_s, r.real_time_factor, r.steps, r.time_step_s, r.us_per_step, r.iterations_per_step
+                    "reduced mode, Tor Viking II in 0.6 m level ice, 6 DOF, net thrust: {:.1} s simulated ({:.0} m into the ice, {} pieces, {:.2} m/s at the end) in {:.3} s wall on one thread (median of {}): {:.0} x real time ({} steps of {:.3} s, {:.1} us per step, {:.2} iterations per step)",
+                    r.simulated_time_s, r.travel_in_ice_m, r.broken_pieces, r.final_speed_m_s, r.wall_time_s, r.repeats, r.real_time_factor, r.steps, r.time_step_s, r.us_per_step, r.iterations_per_step
                 );
                 ExitCode::SUCCESS
             }

@@ -7,7 +7,8 @@
 //!   non-zero with a message naming the key and the file and line, and never panics;
 //! - a run stopped by the watchdog (energy-error limit set absurdly low) exits with status 3,
 //!   names the quantity, and keeps a complete summary.json and results.h5 on disk;
-//! - `check` accepts a valid case; `bench fe --json` prints the documented keys;
+//! - `check` accepts a valid case; `bench fe --json` and `bench reduced --json` print the
+//!   documented keys;
 //! - SIGINT (Ctrl-C) stops a run at the end of a step with exit status 130, summary.json says
 //!   "interrupted" and results.h5 is complete (read back with h5py unless SHIPICE_SKIP_H5PY=1).
 
@@ -112,6 +113,12 @@ fn check_accepts_a_valid_case_and_bench_prints_json() {
     }
     assert_eq!(j["elements"], 512);
     assert_eq!(j["threads"], 1);
+    // The reduced-mode benchmark: it runs the ship into the ice and breaks some of it.
+    let o = shipice(&["bench", "reduced", "--distance", "30", "--repeats", "1", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(j["real_time_factor"].as_f64().unwrap() > 0.0 && j["travel_in_ice_m"].as_f64().unwrap() >= 30.0, "{j}");
+    assert!(j["broken_pieces"].as_u64().unwrap() > 0, "{j}");
 }
 
 #[test]

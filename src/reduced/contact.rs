@@ -28,6 +28,7 @@
 //!   downward; on the hull the opposite, and fH along the waterline against the sliding.
 
 use super::edge::IceEdge;
+use super::edge_bounds::EdgeBounds;
 use super::geometry::{cross, dist, dot, left, nearest_on_segment, point_segment_distance, sub, Pose, P2};
 use super::hull_line::{Crossing, HullLine};
 
@@ -122,26 +123,55 @@ pub fn slant_length(depth: f64, flare: f64, thickness: f64) -> f64 {
 
 /// The contact zones of the hull at `pose` with every ice-edge polyline.
 pub fn zones(edge: &IceEdge, hull: &HullLine, pose: &Pose, thickness: f64) -> Vec<Zone> {
+    zones_within(edge, &EdgeBounds::new(edge), hull, pose, thickness)
+}
+
+/// `zones` with the edge's chunk boxes kept by the caller (`Simulation`): only the edge
+/// segments of boxes that meet the global bounding box of the hull line in this pose are
+/// transformed to ship axes and tested.
+pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: &Pose, thickness: f64) -> Vec<Zone> {
     let mut out = Vec::new();
     let mut hits = Vec::new();
+    let (sin, cos) = pose.yaw.sin_cos();
+    let to_ship = |p: P2| {
+        let d = sub(p, pose.origin);
+        [cos * d[0] + sin * d[1], -sin * d[0] + cos * d[1]]
+    };
+    let corners = [[hull.lo[0], hull.lo[1]], [hull.hi[0], hull.lo[1]], [hull.hi[0], hull.hi[1]], [hull.lo[0], hull.hi[1]]].map(|c| pose.to_global(c));
+    let region = corners.iter().fold([f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY], |b, p| [b[0].min(p[0]), b[1].max(p[0]), b[2].min(p[1]), b[3].max(p[1])]);
+    let mut local: Vec<P2> = Vec::new();
     for (k, q) in edge.polylines.iter().enumerate() {
-        let local: Vec<P2> = q.iter().map(|&p| pose.to_ship(p)).collect();
-        // Crossings along the polyline: (segment, crossing).
+        let near = bounds.near_segments(k, q, region);
+        let (Some(first), Some(last)) = (near.first(), near.last()) else { continue };
+        // Ship-axes nodes first.start ..= last.end, numbered from `offset`; only those of the near
+        // segments are computed, the others are never read (a zone's nodes lie inside the hull,
+        // so on near segments).
+        let offset = first.start;
+        local.clear();
+        local.resize(last.end + 1 - offset, [f64::NAN; 2]);
+        // Crossings along the polyline: (segment - offset, crossing).
         let mut all: Vec<(usize, Crossing)> = Vec::new();
-        for j in 0..local.len().saturating_sub(1) {
-            hull.crossings(local[j], local[j + 1], &mut hits);
-            all.extend(hits.iter().map(|&c| (j, c)));
+        for range in &near {
+            for j in range.clone() {
+                for i in [j, j + 1] {
+                    if local[i - offset][0].is_nan() {
+                        local[i - offset] = to_ship(q[i]);
+                    }
+                }
+                hull.crossings(local[j - offset], local[j + 1 - offset], &mut hits);
+                all.extend(hits.iter().map(|&c| (j - offset, c)));
+            }
         }
         if all.is_empty() {
             continue;
         }
-        let mut inside = hull.contains(local[0]);
+        let mut inside = hull.contains(to_ship(q[0]));
         let mut entry: Option<(usize, Crossing)> = None;
         for &(j, c) in &all {
             if !inside {
                 entry = Some((j, c));
             } else if let Some((je, ce)) = entry.take() {
-                if let Some(z) = zone(k, &local, hull, pose, (je, ce), (j, c), thickness) {
+                if let Some(z) = zone(k, offset, &local, hull, pose, (je, ce), (j, c), thickness) {
                     out.push(z);
                 }
             }
@@ -153,8 +183,9 @@ pub fn zones(edge: &IceEdge, hull: &HullLine, pose: &Pose, thickness: f64) -> Ve
 
 /// The zone between entry `e` and exit `x`; None when its hull arc would be longer than half
 /// the waterline, which no real contact is: a crossing pair made by round-off (an edge node
-/// exactly on the hull line) rather than by ice inside the hull.
-fn zone(k: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: (usize, Crossing), x: (usize, Crossing), h: f64) -> Option<Zone> {
+/// exactly on the hull line) rather than by ice inside the hull. `local` holds the polyline's
+/// nodes in ship axes from node `offset` on; the segment numbers of `e` and `x` count from there.
+fn zone(k: usize, offset: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: (usize, Crossing), x: (usize, Crossing), h: f64) -> Option<Zone> {
     let point_on = |(j, c): (usize, Crossing)| {
         let (a, b) = (local[j], local[j + 1]);
         [a[0] + c.t * (b[0] - a[0]), a[1] + c.t * (b[1] - a[1])]
@@ -261,8 +292,8 @@ fn zone(k: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: (usize, Crossin
     }
     Some(Zone {
         polyline: k,
-        entry_segment: e.0,
-        exit_segment: x.0,
+        entry_segment: e.0 + offset,
+        exit_segment: x.0 + offset,
         centre: pose.to_global(centre),
         hull_points: arc.iter().map(|&(p, _)| pose.to_global(p)).collect(),
         pieces,

@@ -88,7 +88,9 @@ impl HullLine {
     }
 
     fn cell_range(&self, a: P2, b: P2) -> (usize, usize, usize, usize) {
-        let idx = |v: f64, lo: f64, n: usize| (((v - lo) / self.cell).floor().max(0.0) as usize).min(n - 1);
+        // floor for the non-negative values kept by max(0): the cast truncates (no libm call).
+        let inv = 1.0 / self.cell;
+        let idx = |v: f64, lo: f64, n: usize| (((v - lo) * inv).max(0.0) as usize).min(n - 1);
         (
             idx(a[0].min(b[0]), self.lo[0], self.nx),
             idx(a[1].min(b[1]), self.lo[1], self.ny),
@@ -109,18 +111,20 @@ impl HullLine {
             return;
         }
         let (i0, j0, i1, j1) = self.cell_range(a, b);
-        let mut candidates: Vec<u32> = Vec::new();
         for j in j0..=j1 {
             for i in i0..=i1 {
-                candidates.extend_from_slice(&self.cells[j * self.nx + i]);
-            }
-        }
-        candidates.sort_unstable();
-        candidates.dedup();
-        for &k in &candidates {
-            let s = &self.segments[k as usize];
-            if let Some((t, u)) = segment_intersection(a, b, s.a, s.b) {
-                out.push(Crossing { t, segment: k as usize, s: u });
+                for &k in &self.cells[j * self.nx + i] {
+                    let k = k as usize;
+                    // A hull segment listed in several of these cells is tested once (a
+                    // segment crosses a->b at most once; `out` holds a few entries).
+                    if out.iter().any(|c| c.segment == k) {
+                        continue;
+                    }
+                    let s = &self.segments[k];
+                    if let Some((t, u)) = segment_intersection(a, b, s.a, s.b) {
+                        out.push(Crossing { t, segment: k, s: u });
+                    }
+                }
             }
         }
         out.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.segment.cmp(&y.segment)));

@@ -3,7 +3,8 @@
 //! step reads top to bottom in `simulation::Simulation::step`.
 //!
 //! Rooms: `geometry` (plane vectors, pose), `hull_line` (the waterline as the model sees it),
-//! `edge` (the ice edge and its cracks), `contact` (zones, crushed area, forces), `bending`
+//! `edge` (the ice edge and its cracks), `edge_bounds` (boxes that let the contact search skip
+//! the far edge), `contact` (zones, crushed area, forces), `bending`
 //! (failure load and crack radius), `beam` (the dynamic beam behind the rate-dependent
 //! criterion), `ship` (the rigid-body equations), `simulation` (the step), `setup` (from a
 //! case), `run` (the driver and output).
@@ -12,6 +13,7 @@ pub mod beam;
 pub mod bending;
 pub mod contact;
 pub mod edge;
+pub mod edge_bounds;
 pub mod geometry;
 pub mod hull_line;
 pub mod run;

@@ -11,6 +11,7 @@
 use super::bending::{self, BendingConstants, BendingIce, Criterion};
 use super::contact::{self, ContactIce, Zone, ZoneForce};
 use super::edge::{Crack, IceEdge};
+use super::edge_bounds::EdgeBounds;
 use super::geometry::{add, dist, dot, nearest_on_segment, scale, sub, Pose, P2};
 use super::hull_line::HullLine;
 use super::ship::{ShipModel, ShipState, SURGE, YAW};
@@ -125,6 +126,8 @@ pub struct BreakEvent {
 
 pub struct Simulation {
     pub edge: IceEdge,
+    /// Chunk boxes of `edge`, refreshed where a step changes it.
+    bounds: EdgeBounds,
     pub hull: HullLine,
     pub ship: ShipModel,
     pub state: ShipState,
@@ -155,7 +158,8 @@ impl std::error::Error for StepError {}
 
 impl Simulation {
     pub fn new(edge: IceEdge, hull: HullLine, ship: ShipModel, state: ShipState, params: Params) -> Simulation {
-        let mut sim = Simulation { edge, hull, ship, state, params, time: 0.0, steps: 0, last: Evaluation::default(), iterations: 0, unconverged_steps: 0, breaks: Vec::new() };
+        let bounds = EdgeBounds::new(&edge);
+        let mut sim = Simulation { edge, bounds, hull, ship, state, params, time: 0.0, steps: 0, last: Evaluation::default(), iterations: 0, unconverged_steps: 0, breaks: Vec::new() };
         sim.last = sim.evaluate(&sim.state);
         sim
     }
@@ -176,7 +180,7 @@ impl Simulation {
         let v = s.velocity;
         let velocity_at = |q: P2| [v[SURGE] - v[YAW] * q[1], v[1] + v[YAW] * q[0]];
         let mut out = Evaluation::default();
-        for zone in contact::zones(&self.edge, &self.hull, &pose, p.contact.thickness) {
+        for zone in contact::zones_within(&self.edge, &self.bounds, &self.hull, &pose, p.contact.thickness) {
             let mut force = contact::zone_force(&zone, &p.contact, p.waterline_height, velocity_at);
             let speed = 0.5 * (force.normal_speed_first + force.normal_speed_last);
             let (radius, rate) = bending::crack_radius(p.criterion, &p.bending, &p.ice, speed, force.flare_mean);
@@ -273,6 +277,7 @@ impl Simulation {
         let mut moved = false;
         for z in e.zones.iter().filter(|z| !z.broken) {
             let arc = &z.zone.hull_points;
+            let mut moved_here = false;
             let q = &mut self.edge.polylines[z.zone.polyline];
             for node in q.iter_mut().take(z.zone.exit_segment + 1).skip(z.zone.entry_segment + 1) {
                 let mut best = (f64::INFINITY, *node, [0.0, 0.0]);
@@ -296,8 +301,12 @@ impl Simulation {
                 if dot(hull_velocity, outward) <= 0.0 {
                     // Just outside the line (0.1 mm), so that the next crossing test is clear-cut.
                     *node = add(foot, scale(outward, 1e-4));
-                    moved = true;
+                    moved_here = true;
                 }
+            }
+            if moved_here {
+                self.bounds.refresh(&self.edge, z.zone.polyline);
+                moved = true;
             }
         }
         moved
@@ -317,6 +326,7 @@ impl Simulation {
                 }
             }
             let area = self.edge.apply(&z.crack);
+            self.bounds.refresh(&self.edge, z.crack.polyline);
             limit = Some((z.crack.polyline, z.crack.first_kept));
             self.breaks.push(BreakEvent {
                 time: self.time,

@@ -1,0 +1,81 @@
+//! Bounding boxes over runs of `CHUNK` segments of each ice-edge polyline, so that the contact
+//! search skips the far parts of a long edge (the channel sides left behind the ship grow with
+//! the distance run) without visiting their nodes. Kept by the simulation and refreshed for a
+//! polyline whenever its nodes change (a crack, or crushed ice cleared).
+
+use super::edge::IceEdge;
+use super::geometry::P2;
+
+/// Segments per box.
+pub const CHUNK: usize = 32;
+
+/// [x_min, x_max, y_min, y_max] of a run of segments.
+pub type Box2 = [f64; 4];
+
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct EdgeBounds {
+    /// Per polyline: its node count when the boxes were made, and the boxes.
+    polylines: Vec<(usize, Vec<Box2>)>,
+}
+
+fn boxes(q: &[P2]) -> Vec<Box2> {
+    let segments = q.len().saturating_sub(1);
+    (0..segments.div_ceil(CHUNK))
+        .map(|c| {
+            let nodes = &q[c * CHUNK..=((c + 1) * CHUNK).min(segments)];
+            nodes.iter().fold([f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY], |b, p| {
+                [b[0].min(p[0]), b[1].max(p[0]), b[2].min(p[1]), b[3].max(p[1])]
+            })
+        })
+        .collect()
+}
+
+impl EdgeBounds {
+    pub fn new(edge: &IceEdge) -> EdgeBounds {
+        EdgeBounds { polylines: edge.polylines.iter().map(|q| (q.len(), boxes(q))).collect() }
+    }
+
+    /// Recomputes the boxes of polyline `k` (after its nodes changed).
+    pub fn refresh(&mut self, edge: &IceEdge, k: usize) {
+        let q = &edge.polylines[k];
+        self.polylines[k] = (q.len(), boxes(q));
+    }
+
+    /// The segment ranges j0..j1 (segment j joins nodes j and j + 1) of polyline `q` = number
+    /// `k` whose box meets `region` ([x_min, x_max, y_min, y_max]), in order. A polyline whose
+    /// node count no longer matches its boxes is returned whole.
+    pub fn near_segments(&self, k: usize, q: &[P2], region: Box2) -> Vec<std::ops::Range<usize>> {
+        let segments = q.len().saturating_sub(1);
+        match self.polylines.get(k) {
+            Some((n, b)) if *n == q.len() => b
+                .iter()
+                .enumerate()
+                .filter(|(_, b)| b[1] >= region[0] && b[0] <= region[1] && b[3] >= region[2] && b[2] <= region[3])
+                .map(|(c, _)| c * CHUNK..((c + 1) * CHUNK).min(segments))
+                .collect(),
+            _ => vec![0..segments],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 100-node straight edge along x from 0 to 99 m: only the chunks that meet the region
+    /// are returned, and together they hold every segment that meets it.
+    #[test]
+    fn only_chunks_near_the_square() {
+        let edge = IceEdge { polylines: vec![(0..100).map(|i| [i as f64, 0.0]).collect()], spacing: 1.0 };
+        let b = EdgeBounds::new(&edge);
+        let q = &edge.polylines[0];
+        assert_eq!(b.near_segments(0, q, [38.0, 42.0, -1.5, 2.5]), vec![32..64]);
+        assert_eq!(b.near_segments(0, q, [63.5, 64.5, -0.5, 0.5]), vec![32..64, 64..96]);
+        assert_eq!(b.near_segments(0, q, [98.4, 98.6, -0.1, 0.1]), vec![96..99]);
+        assert!(b.near_segments(0, q, [38.0, 42.0, 3.0, 7.0]).is_empty());
+        // A changed node count is returned whole.
+        let mut longer = q.clone();
+        longer.push([100.0, 0.0]);
+        assert_eq!(b.near_segments(0, &longer, [38.0, 42.0, 3.0, 7.0]), vec![0..100]);
+    }
+}
