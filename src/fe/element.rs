@@ -160,7 +160,6 @@ pub fn step<M: Material>(
     // seed 002 ice by 1.39x). LS-DYNA's L_e / c alone lets such bricks go unstable at 0.9.
     let c_step = (mat.step_modulus(&st.mp) / rho).sqrt();
     let dt_element = length / (q_speed + (q_speed * q_speed + c_step * c_step).sqrt());
-    let l_q = vol.cbrt();
 
     // Stress power: trapezoid over the step of the deviator and pressure, plus viscosity.
     let s = st.mp.deviator;
@@ -195,7 +194,7 @@ pub fn step<M: Material>(
             -(sig[5] * g[0] + sig[4] * g[1] + sig[2] * g[2]),
         ];
     }
-    hourglass(mat, p, x, v, &grad, inv_v, l_q, rho, c, dt, [wx, wy, wz], st, force);
+    hourglass(mat, p, x, v, &grad, inv_v, vol, rho, c, dt, [wx, wy, wz], st, force);
     (dt_element, event)
 }
 
@@ -224,7 +223,7 @@ fn hourglass<M: Material>(
     v: &[Vec3; 8],
     grad: &[Vec3; 8],
     inv_v: f64,
-    l_q: f64,
+    vol: f64,
     rho: f64,
     c: f64,
     dt: f64,
@@ -238,6 +237,8 @@ fn hourglass<M: Material>(
     if p.hourglass_coefficient == 0.0 {
         return;
     }
+    // FB's length scale V^(1/3) (computed here: the physical form does not need it).
+    let l_q = vol.cbrt();
     let viscous = 0.25 * p.hourglass_coefficient * rho * l_q * l_q * c;
     let stiffness = 0.038 * p.hourglass_coefficient * mat.wave_modulus(&st.mp) * l_q;
     let mut power = 0.0;

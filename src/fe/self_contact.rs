@@ -22,6 +22,7 @@
 //! (tests/ice_ice_self_contact.rs measures -4.4 % of the impact energy for offset blocks).
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use rayon::prelude::*;
 
@@ -148,19 +149,44 @@ impl SelfContact {
 /// the boxes: building it would cost more than the scan.
 pub(crate) struct FaceGrid {
     cell: f64,
-    cells: HashMap<[i64; 3], Vec<u32>>,
+    cells: HashMap<[i64; 3], Vec<u32>, BuildHasherDefault<CellHasher>>,
     boxes: Vec<(Vec3, Vec3)>,
     hashed: bool,
 }
 
 const BRUTE_FORCE_PAIRS: usize = 1 << 16;
 
+/// Hasher for the grid's integer cell keys: multiply-rotate per word (the Fx hash of rustc),
+/// several times cheaper than the default SipHash, which guards against adversarial keys the
+/// solver never sees. Only lookups use it; no result depends on the map's iteration order.
+#[derive(Default)]
+pub(crate) struct CellHasher(u64);
+
+impl Hasher for CellHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+    fn write_u64(&mut self, w: u64) {
+        self.0 = (self.0.rotate_left(5) ^ w).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_i64(&mut self, w: i64) {
+        self.write_u64(w as u64);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 impl FaceGrid {
     pub(crate) fn new(faces: &[Face], x: &[Vec3], reach: f64, queries: usize) -> FaceGrid {
         let cell = faces.iter().map(|f| face_span(f, x)).fold(0.0, f64::max).max(reach).max(1e-9);
         let boxes: Vec<(Vec3, Vec3)> = faces.iter().map(|f| face_box(f, x, reach)).collect();
         let hashed = queries.saturating_mul(faces.len()) > BRUTE_FORCE_PAIRS;
-        let mut grid = FaceGrid { cell, cells: HashMap::new(), boxes: Vec::new(), hashed };
+        let mut grid = FaceGrid { cell, cells: HashMap::default(), boxes: Vec::new(), hashed };
         if !hashed {
             grid.boxes = boxes;
             return grid;

@@ -92,6 +92,30 @@ pub struct ContactIce {
     pub crushing: CrushingLaw,
 }
 
+/// The ship's vertical motions from its floating position: heave (m, up), roll and pitch
+/// (rad, right-handed about x forward and y to port), so that the hull at (x, y) in ship axes
+/// stands `heave + y roll - x pitch` higher than at rest (small angles).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Rise {
+    pub heave: f64,
+    pub roll: f64,
+    pub pitch: f64,
+}
+
+impl Rise {
+    /// How far the waterline contour moves inward (along -n_h) at the hull point p whose
+    /// surface has flare `flare` (from the horizontal), m: the hull standing dz higher meets the
+    /// ice (at the water level) dz lower on its side, which lies dz cot(flare) further in
+    /// (first order in dz; 0 on a vertical side).
+    pub fn inward_shift(&self, p: P2, flare: f64) -> f64 {
+        let dz = self.heave + p[1] * self.roll - p[0] * self.pitch;
+        if dz == 0.0 {
+            return 0.0;
+        }
+        dz * flare.cos() / flare.sin().max(1e-3)
+    }
+}
+
 /// Forces of one zone on the hull (ship axes; moments about the centre of gravity, the
 /// waterline lying `waterline_height` above it), and the vertical load on the ice.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -121,15 +145,18 @@ pub fn slant_length(depth: f64, flare: f64, thickness: f64) -> f64 {
     case1.min(case2)
 }
 
-/// The contact zones of the hull at `pose` with every ice-edge polyline.
+/// The contact zones of the hull at `pose` (at rest vertically) with every ice-edge polyline.
 pub fn zones(edge: &IceEdge, hull: &HullLine, pose: &Pose, thickness: f64) -> Vec<Zone> {
-    zones_within(edge, &EdgeBounds::new(edge), hull, pose, thickness)
+    zones_within(edge, &EdgeBounds::new(edge), hull, pose, &Rise::default(), thickness)
 }
 
-/// `zones` with the edge's chunk boxes kept by the caller (`Simulation`): only the edge
-/// segments of boxes that meet the global bounding box of the hull line in this pose are
-/// transformed to ship axes and tested.
-pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: &Pose, thickness: f64) -> Vec<Zone> {
+/// `zones` with the ship's vertical motions `rise` and the edge's chunk boxes kept by the
+/// caller (`Simulation`): only the edge segments of boxes that meet the global bounding box of
+/// the hull line in this pose are transformed to ship axes and tested. The zones are found with
+/// the waterline at rest; the heave, roll and pitch enter the depths: the indentation at a hull
+/// point is its depth behind the line at rest less `Rise::inward_shift` (a rising bow crushes
+/// less). Ice outside the line at rest that a sinking hull would reach is not seen.
+pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: &Pose, rise: &Rise, thickness: f64) -> Vec<Zone> {
     let mut out = Vec::new();
     let mut hits = Vec::new();
     let (sin, cos) = pose.yaw.sin_cos();
@@ -171,7 +198,7 @@ pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: 
             if !inside {
                 entry = Some((j, c));
             } else if let Some((je, ce)) = entry.take() {
-                if let Some(z) = zone(k, offset, &local, hull, pose, (je, ce), (j, c), thickness) {
+                if let Some(z) = zone(k, offset, &local, hull, (pose, rise), (je, ce), (j, c), thickness) {
                     out.push(z);
                 }
             }
@@ -185,7 +212,7 @@ pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: 
 /// the waterline, which no real contact is: a crossing pair made by round-off (an edge node
 /// exactly on the hull line) rather than by ice inside the hull. `local` holds the polyline's
 /// nodes in ship axes from node `offset` on; the segment numbers of `e` and `x` count from there.
-fn zone(k: usize, offset: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: (usize, Crossing), x: (usize, Crossing), h: f64) -> Option<Zone> {
+fn zone(k: usize, offset: usize, local: &[P2], hull: &HullLine, (pose, rise): (&Pose, &Rise), e: (usize, Crossing), x: (usize, Crossing), h: f64) -> Option<Zone> {
     let point_on = |(j, c): (usize, Crossing)| {
         let (a, b) = (local[j], local[j + 1]);
         [a[0] + c.t * (b[0] - a[0]), a[1] + c.t * (b[1] - a[1])]
@@ -244,8 +271,9 @@ fn zone(k: usize, offset: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: 
     let end = arc.len() - 1;
     for i in 0..arc.len() {
         piece_start.push(u);
-        let d = if i == 0 || i == end { 0.0 } else { depth(arc[i].0, hull.segments[arc[i].1].normal_h) };
-        samples.push((u, arc[i].0, arc[i].1, d));
+        let g = &hull.segments[arc[i].1];
+        let d = if i == 0 || i == end { 0.0 } else { depth(arc[i].0, g.normal_h) };
+        samples.push((u, arc[i].0, arc[i].1, d - rise.inward_shift(arc[i].0, g.flare)));
         if i + 1 < arc.len() {
             u += dist(arc[i].0, arc[i + 1].0);
         }
@@ -260,20 +288,34 @@ fn zone(k: usize, offset: usize, local: &[P2], hull: &HullLine, pose: &Pose, e: 
             }
         }
         let (d, i, t, foot) = best;
+        let d = d - rise.inward_shift(foot, hull.segments[arc[i].1].flare);
         samples.push((piece_start[i] + t * dist(arc[i].0, arc[i + 1].0), foot, arc[i].1, d));
     }
     samples.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let depths: Vec<f64> = samples.iter().map(|s| s.3).collect();
+    // Depths after the rise can be negative (the line in motion lies inside the ice there): a
+    // piece whose ends differ in sign is cut where its linear depth passes zero.
     let mut pieces = Vec::with_capacity(samples.len());
     let mut max_depth: f64 = 0.0;
-    for i in 0..samples.len() - 1 {
-        let (u0, p, seg, _) = samples[i];
-        let (u1, q, _, _) = samples[i + 1];
+    for w in samples.windows(2) {
+        let ((u0, mut p, seg, mut d0), (u1, mut q, _, mut d1)) = (w[0], w[1]);
+        max_depth = max_depth.max(d1);
+        if d0 <= 0.0 && d1 <= 0.0 {
+            continue;
+        }
+        let mut length = u1 - u0;
+        if d0 < 0.0 || d1 < 0.0 {
+            let cut = [p[0] + (q[0] - p[0]) * d0 / (d0 - d1), p[1] + (q[1] - p[1]) * d0 / (d0 - d1)];
+            length *= d0.max(d1) / (d0 - d1).abs();
+            if d0 < 0.0 {
+                (p, d0) = (cut, 0.0);
+            } else {
+                (q, d1) = (cut, 0.0);
+            }
+        }
         let g = &hull.segments[seg];
-        let area = 0.5 * (slant_length(depths[i], g.flare, h) + slant_length(depths[i + 1], g.flare, h)) * (u1 - u0);
-        max_depth = max_depth.max(depths[i + 1]);
+        let area = 0.5 * (slant_length(d0, g.flare, h) + slant_length(d1, g.flare, h)) * length;
         if area > 0.0 {
-            pieces.push(Piece { point: [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])], normal_h: g.normal_h, flare: g.flare, area, length: u1 - u0 });
+            pieces.push(Piece { point: [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])], normal_h: g.normal_h, flare: g.flare, area, length });
         }
     }
     let area = pieces.iter().map(|p| p.area).sum();
@@ -393,6 +435,30 @@ mod tests {
         let expected = 0.5 * lh * ld / flare.cos();
         assert!((z[0].area - expected).abs() < 1e-12 * expected.max(1.0), "{} vs {expected}", z[0].area);
         assert!((z[0].max_depth - ld).abs() < 1e-12);
+    }
+
+    /// The same cusp, 0.4 m in, with the hull risen so that its line moves 0.2 m inward
+    /// (heave 0.2 tan 30 deg): the crushed area is that of a cusp 0.2 m in at rest, the
+    /// depth profile max(0.4 - 0.2 - |u|, 0) being cut where it passes zero. A pitch of the
+    /// same rise at the bow side x = 5 (pitch = -heave / 5) gives the same, and the ice 0.1 m in
+    /// with that rise is not crushed at all.
+    #[test]
+    fn rising_hull_crushes_as_a_shallower_cusp() {
+        let flare = 30f64.to_radians();
+        let hull = square(flare);
+        let pose = Pose { origin: [0.0, 0.0], yaw: 0.0 };
+        let cusp = |tip: f64| IceEdge { polylines: vec![vec![[5.0 - tip + 1.0, 1.0], [5.0 - tip, 0.0], [5.0 - tip + 1.0, -1.0]]], spacing: 0.1 };
+        let at_rest = zones(&cusp(0.2), &hull, &pose, 1.0)[0].area;
+        let heave = 0.2 * flare.tan();
+        for rise in [Rise { heave, ..Rise::default() }, Rise { pitch: -heave / 5.0, ..Rise::default() }] {
+            let z = &zones_within(&cusp(0.4), &EdgeBounds::new(&cusp(0.4)), &hull, &pose, &rise, 1.0)[0];
+            assert!((z.area - at_rest).abs() < 1e-12, "{rise:?}: {} vs {at_rest}", z.area);
+            assert!((z.max_depth - 0.2).abs() < 1e-12);
+            let loaded: f64 = z.pieces.iter().map(|p| p.length).sum();
+            assert!((loaded - 0.4).abs() < 1e-12, "loaded length {loaded}");
+        }
+        let shallow = zones_within(&cusp(0.1), &EdgeBounds::new(&cusp(0.1)), &hull, &pose, &Rise { heave, ..Rise::default() }, 1.0);
+        assert!(shallow[0].pieces.is_empty() && shallow[0].area == 0.0);
     }
 
     #[test]

@@ -9,12 +9,12 @@
 //!    the ice edge gets the crack arc (`edge::IceEdge::apply`).
 
 use super::bending::{self, BendingConstants, BendingIce, Criterion};
-use super::contact::{self, ContactIce, Zone, ZoneForce};
+use super::contact::{self, ContactIce, Rise, Zone, ZoneForce};
 use super::edge::{Crack, IceEdge};
 use super::edge_bounds::EdgeBounds;
 use super::geometry::{add, dist, dot, nearest_on_segment, scale, sub, Pose, P2};
 use super::hull_line::HullLine;
-use super::ship::{ShipModel, ShipState, SURGE, YAW};
+use super::ship::{ShipModel, ShipState, HEAVE, PITCH, ROLL, SURGE, YAW};
 
 /// Largest enlargement of a crack radius to enclose its contact (`Simulation::evaluate`).
 const MAX_CRACK_GROWTH: f64 = 3.0;
@@ -180,7 +180,8 @@ impl Simulation {
         let v = s.velocity;
         let velocity_at = |q: P2| [v[SURGE] - v[YAW] * q[1], v[1] + v[YAW] * q[0]];
         let mut out = Evaluation::default();
-        for zone in contact::zones_within(&self.edge, &self.bounds, &self.hull, &pose, p.contact.thickness) {
+        let rise = Rise { heave: s.position[HEAVE], roll: s.position[ROLL], pitch: s.position[PITCH] };
+        for zone in contact::zones_within(&self.edge, &self.bounds, &self.hull, &pose, &rise, p.contact.thickness) {
             let mut force = contact::zone_force(&zone, &p.contact, p.waterline_height, velocity_at);
             let speed = 0.5 * (force.normal_speed_first + force.normal_speed_last);
             let (radius, rate) = bending::crack_radius(p.criterion, &p.bending, &p.ice, speed, force.flare_mean);
