@@ -332,7 +332,9 @@ fn uniaxial_tension_erodes_at_the_principal_stress_limit() {
             // sigma along n from the strain: the uniaxial stress of the path.
             let sigma = e_mod * rate * sim.time;
             if !st.alive {
-                at_failure = Some((sigma, sigma_before, result));
+                // The step in which the last element erodes ends with NoLiveElements and does
+                // not advance the clock: its end is one step of dt further.
+                at_failure = Some((e_mod * rate * (sim.time + sim.dt), sigma_before, result));
                 break;
             }
             result.unwrap();
