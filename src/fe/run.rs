@@ -340,7 +340,9 @@ fn summary(
 fn ice_resistance(rec: &Recorder, name: &str) -> Option<Vec<(&'static str, serde_json::Value)>> {
     let col = |q: &str| rec.column(&format!("{name}_{q}"));
     let (t, fx, bow_x, area) = (rec.column("time")?, col("force_x")?, col("bow_force_x")?, col("contact_area")?);
-    let first = (0..t.len()).find(|&k| area[k] > 0.0)?;
+    // First contact: the first row with a hull force (the hull-vertex pass pushes without
+    // contributing node contact area) or contact area.
+    let first = (0..t.len()).find(|&k| area[k] > 0.0 || fx[k] != 0.0)?;
     let (t_c, t_end) = (t[first], *t.last()?);
     let t0 = t_c + 0.5 * (t_end - t_c);
     let rows: Vec<(f64, f64, f64)> = (1..t.len()).filter(|&k| t[k] > t0).map(|k| (t[k] - t[k - 1].max(t0), -fx[k], -bow_x[k])).collect();
