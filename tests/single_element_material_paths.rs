@@ -44,7 +44,7 @@
 //! eps_p = 0.350006 (+0.002 %), sigma_vm = sigma_y to 4.4e-16, |p| <= 1.4e-5 Pa.
 
 use shipice::fe::element::{HourglassForm, KernelParams};
-use shipice::fe::material::{von_mises, Elastic, ElasticPlasticFailure};
+use shipice::fe::material::{von_mises, Elastic, ElasticPlasticFailure, TensileResponse};
 use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, VelocityBc};
 use shipice::fe::solver::{Simulation, SolverError};
@@ -57,7 +57,7 @@ const EPF: f64 = 0.35;
 const PRF: f64 = -4.0e6;
 
 fn ice() -> ElasticPlasticFailure {
-    ElasticPlasticFailure { bulk: K, shear: G, yield_stress: SIGMA_Y, hardening: 0.0, failure_strain: EPF, cutoff_pressure: PRF, tensile_strength: f64::INFINITY }
+    ElasticPlasticFailure { bulk: K, shear: G, yield_stress: SIGMA_Y, hardening: 0.0, failure_strain: EPF, cutoff_pressure: PRF, tensile_strength: f64::INFINITY, tensile_response: TensileResponse::Fail }
 }
 
 /// One unit cube; node i gets the velocity grad . (x_i - centre), one BC per node (so that

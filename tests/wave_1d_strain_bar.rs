@@ -42,7 +42,7 @@
 //! 22.66 MPa, eps_p on the shelf 1.2e-6 (against 2.4e-3 behind the plastic front).
 
 use shipice::fe::element::KernelParams;
-use shipice::fe::material::{Elastic, ElasticPlasticFailure};
+use shipice::fe::material::{Elastic, ElasticPlasticFailure, TensileResponse};
 use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, VelocityBc};
 use shipice::fe::solver::Simulation;
@@ -163,6 +163,7 @@ fn plastic_wave_has_elastic_precursor_at_the_hel() {
         failure_strain: 10.0,
         cutoff_pressure: -1e12,
         tensile_strength: f64::INFINITY,
+        tensile_response: TensileResponse::Fail,
     };
     let mut sim = Simulation::new(model(MaterialModel::ElasticPlasticFailure(mat), v0), 1).unwrap();
     let mut precursor = Arrival::new(&sim, &STATIONS, 0.5 * v_hel);

@@ -359,8 +359,11 @@ pub struct FeMaterial {
     pub failure_strain: f64,
     /// Failure (cut-off) pressure, Pa, <= 0; pressure is positive in compression.
     pub cutoff_pressure: f64,
-    /// Tensile failure: "none" (seed 002), or "flexural_strength": an element also fails when
-    /// its largest principal stress reaches ice.flexural_strength (n-1)/n, n = fe.layers.
+    /// Tensile failure: "none" (seed 002); "flexural_strength": an element also fails when its
+    /// largest principal stress reaches ice.flexural_strength (n-1)/n, n = fe.layers; "crack":
+    /// at that stress a smeared crack opens instead (no tension across it, Coulomb friction
+    /// fe.contact.self_friction along it; the element fails when the crack strain reaches
+    /// failure_strain).
     pub tensile_failure: TensileFailure,
 }
 
@@ -371,6 +374,7 @@ pub enum TensileFailure {
     #[default]
     None,
     FlexuralStrength,
+    Crack,
 }
 
 impl Default for FeMaterial {

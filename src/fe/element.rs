@@ -5,7 +5,7 @@
 //! solver sums them at the nodes in a fixed order.
 
 use crate::fe::hex8::{self, Vec3, GAMMA};
-use crate::fe::material::{contract, Material, MaterialPoint, Sym};
+use crate::fe::material::{contract, eigenvector, largest_eigenvalue, principal_tension, Material, MaterialPoint, Sym};
 
 impl Default for KernelParams {
     /// LS-DYNA-like defaults: viscous FB hourglass Q_H = 0.1, bulk viscosity Q1 = 1.5,
@@ -139,6 +139,7 @@ pub fn step<M: Material>(
     let s_old = jaumann_rotate(&st.mp.deviator, wx, wy, wz);
     let p_old = st.mp.pressure;
     st.mp.deviator = s_old;
+    st.mp.rotate_crack([wx, wy, wz]);
     let failed_now = mat.update(&mut st.mp, &de, vol / st.volume0);
 
     // Bulk viscosity (compression only) and the element time step, both with the
@@ -172,16 +173,10 @@ pub fn step<M: Material>(
     st.internal_energy += avg_vol * (contract(&s_mid, &de) - (p_mid + q_mid) * (de[0] + de[1] + de[2]));
     st.volume = vol;
     st.viscous_pressure = q;
-
-    let event = if failed_now {
-        if p.erode_failed {
-            st.alive = false;
-            return (f64::INFINITY, Event::Failed);
-        }
-        Event::Failed
-    } else {
-        Event::None
-    };
+    if failed_now && p.erode_failed {
+        st.alive = false;
+        return (f64::INFINITY, Event::Failed);
+    }
 
     // Internal force on node I: -sigma_eff . dV/dx_I, sigma_eff = s - (p + q) I.
     let ptot = st.mp.pressure + q;
@@ -194,8 +189,34 @@ pub fn step<M: Material>(
             -(sig[5] * g[0] + sig[4] * g[1] + sig[2] * g[2]),
         ];
     }
-    hourglass(mat, p, x, v, &grad, inv_v, vol, rho, c, dt, [wx, wy, wz], st, force);
-    (dt_element, event)
+    let hourglass_energy = st.hourglass_energy;
+    let fibre_tension = hourglass(mat, p, x, v, &grad, inv_v, vol, rho, c, dt, [wx, wy, wz], st, force);
+    if st.mp.failed || st.mp.cracked() || !mat.tensile_strength().is_finite() {
+        return (dt_element, if failed_now { Event::Failed } else { Event::None });
+    }
+    // Tensile failure, sampled at the brick's extreme fibres where the physical hourglass form
+    // carries its bending (`corner_tension`), else at its centre. It takes effect from the next
+    // step (the forces of this one are those of the intact brick), as erosion does.
+    let tension = fibre_tension.or_else(|| {
+        let (sigma_1, normal) = principal_tension(&st.mp.deviator, st.mp.pressure);
+        (sigma_1 >= mat.tensile_strength()).then_some(normal)
+    });
+    let Some(normal) = tension else {
+        return (dt_element, Event::None);
+    };
+    // The viscous form of a cracked brick keeps its last resultants here: they start from zero.
+    st.hourglass_force = [[0.0; 3]; 4];
+    if !mat.tensile_failure(&mut st.mp, normal) {
+        return (dt_element, Event::None);
+    }
+    if p.erode_failed {
+        // Deleted before its forces act: nor does its hourglass work of this step count.
+        st.hourglass_energy = hourglass_energy;
+        st.alive = false;
+        *force = [[0.0; 3]; 8];
+        return (f64::INFINITY, Event::Failed);
+    }
+    (dt_element, Event::Failed)
 }
 
 /// s <- s + (W s - s W) dt for the spin increments w = W dt (OpenRadioss srota3.F form).
@@ -213,7 +234,8 @@ fn jaumann_rotate(s: &Sym, wx: f64, wy: f64, wz: f64) -> Sym {
 }
 
 /// Flanagan-Belytschko hourglass forces, added to `force`; hourglass work goes to
-/// `st.hourglass_energy`.
+/// `st.hourglass_energy`. Returns the principal direction where the physical form finds the
+/// brick's extreme-fibre stress at the tensile strength (`corner_tension`).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn hourglass<M: Material>(
@@ -230,12 +252,16 @@ fn hourglass<M: Material>(
     spin: Vec3,
     st: &mut ElementState,
     force: &mut [Vec3; 8],
-) {
-    if p.hourglass == HourglassForm::Physical {
+) -> Option<Vec3> {
+    // A cracked brick loses the bending stiffness the physical form gives it (the crack is a
+    // hinge); its hourglass modes are then only damped, with the viscous form at Q_H (LS-DYNA's
+    // default 0.1). Measured: keeping the physical stiffness along the crack instead let a
+    // crack front run through the whole Uikku sheet within 0.4 s (docs/fe-model.md).
+    if p.hourglass == HourglassForm::Physical && !st.mp.cracked() {
         return physical_hourglass(mat, x, v, grad, inv_v, dt, st, force);
     }
     if p.hourglass_coefficient == 0.0 {
-        return;
+        return None;
     }
     // FB's length scale V^(1/3) (computed here: the physical form does not need it).
     let l_q = vol.cbrt();
@@ -273,6 +299,7 @@ fn hourglass<M: Material>(
         }
     }
     st.hourglass_energy += power * dt;
+    None
 }
 
 /// Flanagan-Belytschko vectors gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V of one mode
@@ -333,7 +360,8 @@ fn physical_stiffness(e_plate: f64, g: f64, vol: f64, a: [f64; 3]) -> [[f64; 3];
 }
 
 /// Physical hourglass stabilisation: local hourglass displacements, stored in the element's
-/// co-rotational frame (orthonormalised centre Jacobian), times `physical_stiffness`.
+/// co-rotational frame (orthonormalised centre Jacobian), times `physical_stiffness`. Returns
+/// `corner_tension` of the new hourglass displacements.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn physical_hourglass<M: Material>(
@@ -345,9 +373,9 @@ fn physical_hourglass<M: Material>(
     dt: f64,
     st: &mut ElementState,
     force: &mut [Vec3; 8],
-) {
+) -> Option<Vec3> {
     if st.mp.failed {
-        return;
+        return None;
     }
     // Centre Jacobian columns dx/dxi_m = (1/8) sum_k xi_mk x_k; edge lengths a_m = 2 |dx/dxi_m|.
     let jac: [Vec3; 3] = std::array::from_fn(|m| {
@@ -369,7 +397,8 @@ fn physical_hourglass<M: Material>(
     let (kb, g) = (mat.bulk_modulus(), mat.shear_modulus());
     let e = 9.0 * kb * g / (3.0 * kb + g);
     let nu = (3.0 * kb - 2.0 * g) / (6.0 * kb + 2.0 * g);
-    let stiffness = physical_stiffness(e / (1.0 - nu * nu), g, 1.0 / inv_v, a);
+    let e_plate = e / (1.0 - nu * nu);
+    let stiffness = physical_stiffness(e_plate, g, 1.0 / inv_v, a);
     let mut power = 0.0;
     for (mode, gam) in GAMMA.iter().enumerate() {
         let (gamma, rate) = mode_rate(gam, x, v, grad, inv_v);
@@ -387,4 +416,69 @@ fn physical_hourglass<M: Material>(
         }
     }
     st.hourglass_energy += power * dt;
+    let strength = mat.tensile_strength();
+    if !strength.is_finite() {
+        return None;
+    }
+    corner_tension(&st.mp, &st.hourglass_force, frame, a, e_plate, strength)
+}
+
+/// Largest principal stress at the brick's 8 corners, where its extreme fibres are: the centre
+/// stress plus the axial stresses of the bending hourglass modes, and its direction if it
+/// reaches `strength`. Mode xi_j xi_l with local displacements Q = 8 delta (`physical_stiffness`)
+/// is the field u_i = delta_i xi_j xi_l, so eps_jj = 2 delta_j xi_l / a_j and
+/// eps_ll = 2 delta_l xi_j / a_l; mode xi eta zeta gives eps_ii = 2 delta_i (product of the other
+/// two xi) / a_i. The stress added is E' eps_ii, E' = E / (1 - nu^2), the modulus the form bends
+/// with (the Poisson coupling of two bending directions and the twist shears are left out).
+fn corner_tension(mp: &MaterialPoint, q: &[Vec3; 4], frame: [Vec3; 3], a: [f64; 3], e_plate: f64, strength: f64) -> Option<Vec3> {
+    // Fibre stress per unit corner coordinate: bending[axis] = [(mode, other axis or 3 for the
+    // product of both others), ...] with amplitude E' 2 delta / a_axis = E' q / (4 a_axis).
+    let amplitude = |mode: usize, axis: usize| e_plate * q[mode][axis] / (4.0 * a[axis]);
+    let pairs = [(1, 2), (0, 2), (0, 1)];
+    let mut reach = [0.0; 3];
+    for (mode, &(j, l)) in pairs.iter().enumerate() {
+        reach[j] += amplitude(mode, j).abs();
+        reach[l] += amplitude(mode, l).abs();
+    }
+    for i in 0..3 {
+        reach[i] += amplitude(3, i).abs();
+    }
+    let (sigma_1, normal) = principal_tension(&mp.deviator, mp.pressure);
+    // Cheap bound first: the corner eigenvalue exceeds the centre's by at most the largest reach.
+    if sigma_1 + reach.iter().cloned().fold(0.0, f64::max) < strength {
+        return None;
+    }
+    if sigma_1 >= strength {
+        return Some(normal);
+    }
+    // The centre stress in the local frame: sigma_ab = e_a . sigma . e_b.
+    let sig = mp.deviator;
+    let full = [[sig[0] - mp.pressure, sig[3], sig[5]], [sig[3], sig[1] - mp.pressure, sig[4]], [sig[5], sig[4], sig[2] - mp.pressure]];
+    let local: [[f64; 3]; 3] = std::array::from_fn(|r| {
+        std::array::from_fn(|c| (0..3).map(|i| frame[r][i] * (0..3).map(|j| full[i][j] * frame[c][j]).sum::<f64>()).sum())
+    });
+    // (sigma_1, deviator, its largest eigenvalue) at the worst corner past the strength.
+    let mut best: Option<(f64, Sym, f64)> = None;
+    for corner in 0..8 {
+        let xi = [NATURAL[0][corner], NATURAL[1][corner], NATURAL[2][corner]];
+        let mut axial = [0.0; 3];
+        for (mode, &(j, l)) in pairs.iter().enumerate() {
+            axial[j] += amplitude(mode, j) * xi[l];
+            axial[l] += amplitude(mode, l) * xi[j];
+        }
+        for i in 0..3 {
+            axial[i] += amplitude(3, i) * xi[(i + 1) % 3] * xi[(i + 2) % 3];
+        }
+        let t: Sym = [local[0][0] + axial[0], local[1][1] + axial[1], local[2][2] + axial[2], local[0][1], local[1][2], local[2][0]];
+        let mean = (t[0] + t[1] + t[2]) / 3.0;
+        let dev: Sym = [t[0] - mean, t[1] - mean, t[2] - mean, t[3], t[4], t[5]];
+        let dev_1 = largest_eigenvalue(&dev);
+        let s1 = dev_1 + mean;
+        if s1 >= strength && best.as_ref().is_none_or(|(b, _, _)| s1 > *b) {
+            best = Some((s1, dev, dev_1));
+        }
+    }
+    let (_, dev, dev_1) = best?;
+    let n_local = eigenvector(&dev, dev_1);
+    Some([0, 1, 2].map(|i| (0..3).map(|m| frame[m][i] * n_local[m]).sum::<f64>()))
 }

@@ -10,7 +10,8 @@
 //! sigma_y = SIGY + ETAN eps_p (E_p = ETAN, the OpenRadioss reading of the card), and a failure
 //! latch when eps_p >= EPF or p <= PRF; after failure no deviatoric stress and no tension.
 //! An optional third trigger, the largest principal stress reaching a tensile strength
-//! (LS-DYNA *MAT_ADD_EROSION SIGP1), is a deviation from seed 002 (docs/fe-model.md).
+//! (LS-DYNA *MAT_ADD_EROSION SIGP1), is a deviation from seed 002 (docs/fe-model.md). It either
+//! fails the element or opens a smeared crack normal to the principal direction (`Crack`).
 
 /// Symmetric tensor in Voigt order xx, yy, zz, xy, yz, zx (tensor shear components).
 pub type Sym = [f64; 6];
@@ -22,6 +23,31 @@ pub struct MaterialPoint {
     pub pressure: f64,
     pub plastic_strain: f64,
     pub failed: bool,
+    /// Unit normal of the smeared crack in the current configuration, rotated with the element
+    /// spin; zero while the element is uncracked.
+    #[serde(default)]
+    pub crack_normal: [f64; 3],
+    /// Crack opening strain e_c >= 0: the normal strain across the crack taken by the crack
+    /// rather than by the solid.
+    #[serde(default)]
+    pub crack_strain: f64,
+}
+
+impl MaterialPoint {
+    pub fn cracked(&self) -> bool {
+        self.crack_normal != [0.0; 3]
+    }
+    /// Rotates the crack normal with the spin increments w = W dt: n += w x n, renormalised.
+    #[inline(always)]
+    pub fn rotate_crack(&mut self, w: [f64; 3]) {
+        if !self.cracked() {
+            return;
+        }
+        let n = self.crack_normal;
+        let r = [n[0] + w[1] * n[2] - w[2] * n[1], n[1] + w[2] * n[0] - w[0] * n[2], n[2] + w[0] * n[1] - w[1] * n[0]];
+        let len = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+        self.crack_normal = r.map(|c| c / len);
+    }
 }
 
 pub trait Material: Sync + Send {
@@ -30,6 +56,16 @@ pub trait Material: Sync + Send {
     fn update(&self, mp: &mut MaterialPoint, de: &Sym, vol_ratio: f64) -> bool;
     fn bulk_modulus(&self) -> f64;
     fn shear_modulus(&self) -> f64;
+    /// Largest principal stress at which the element samples a tensile failure, Pa (the
+    /// element chooses where it samples: `element::step`).
+    fn tensile_strength(&self) -> f64 {
+        f64::INFINITY
+    }
+    /// The element's largest principal stress has reached `tensile_strength` with principal
+    /// direction `normal`: fail (returns true) or open a crack (returns false).
+    fn tensile_failure(&self, _mp: &mut MaterialPoint, _normal: [f64; 3]) -> bool {
+        false
+    }
     /// Modulus of the dilatational wave, K + 4G/3 (K alone once the material has failed).
     fn wave_modulus(&self, mp: &MaterialPoint) -> f64 {
         if mp.failed {
@@ -77,6 +113,36 @@ pub fn largest_eigenvalue(s: &Sym) -> f64 {
     2.0 * (j2 / 3.0).sqrt() * (c.acos() / 3.0).cos()
 }
 
+/// Largest principal stress sigma_1 = s_1 - p of a deviator and pressure, with its direction.
+pub fn principal_tension(deviator: &Sym, pressure: f64) -> (f64, [f64; 3]) {
+    let s1 = largest_eigenvalue(deviator);
+    (s1 - pressure, eigenvector(deviator, s1))
+}
+
+/// Unit eigenvector of the symmetric tensor `a` for its eigenvalue `lambda`: the largest cross
+/// product of two rows of a - lambda I (they span the plane normal to the eigenvector).
+pub fn eigenvector(a: &Sym, lambda: f64) -> [f64; 3] {
+    let rows = [[a[0] - lambda, a[3], a[5]], [a[3], a[1] - lambda, a[4]], [a[5], a[4], a[2] - lambda]];
+    let cross = |u: [f64; 3], v: [f64; 3]| [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let norm2 = |u: [f64; 3]| u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    let best = [cross(rows[0], rows[1]), cross(rows[1], rows[2]), cross(rows[2], rows[0])]
+        .into_iter()
+        .max_by(|u, v| norm2(*u).total_cmp(&norm2(*v)))
+        .unwrap_or([1.0, 0.0, 0.0]);
+    let len = norm2(best).sqrt();
+    if len > 0.0 {
+        best.map(|c| c / len)
+    } else {
+        [1.0, 0.0, 0.0]
+    }
+}
+
+/// n . a . n, and the traction a n, of a symmetric tensor.
+#[inline(always)]
+fn traction(a: &Sym, n: &[f64; 3]) -> [f64; 3] {
+    [a[0] * n[0] + a[3] * n[1] + a[5] * n[2], a[3] * n[0] + a[1] * n[1] + a[4] * n[2], a[5] * n[0] + a[4] * n[1] + a[2] * n[2]]
+}
+
 #[inline(always)]
 fn add_elastic_deviator(s: &mut Sym, de: &Sym, g: f64) {
     let mean = trace(de) / 3.0;
@@ -86,6 +152,13 @@ fn add_elastic_deviator(s: &mut Sym, de: &Sym, g: f64) {
     for i in 3..6 {
         s[i] += 2.0 * g * de[i];
     }
+}
+
+/// The failure latch: no deviatoric stress, compression only (`p` the pressure of the volume).
+fn fail(mp: &mut MaterialPoint, p: f64) {
+    mp.failed = true;
+    mp.deviator = [0.0; 6];
+    mp.pressure = p.max(0.0);
 }
 
 #[inline(always)]
@@ -130,6 +203,20 @@ pub struct ElasticPlasticFailure {
     /// SIGP1: the element fails when its largest principal stress reaches this, Pa
     /// (`f64::INFINITY`: never, the seed 002 card).
     pub tensile_strength: f64,
+    /// What reaching `tensile_strength` does.
+    pub tensile_response: TensileResponse,
+}
+
+/// Response of `ElasticPlasticFailure` at its tensile strength.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TensileResponse {
+    /// The element fails (and erodes, with REM = 0): *MAT_ADD_EROSION SIGP1.
+    Fail,
+    /// A smeared crack opens normal to the largest principal stress (fixed crack, no tension
+    /// softening; Rots & Blaauwendraad 1989): no tension across it, and shear along it limited
+    /// by Coulomb friction `friction` |sigma_nn| (zero while open). The element fails once the
+    /// crack opening strain reaches the failure strain EPF.
+    Crack { friction: f64 },
 }
 
 impl ElasticPlasticFailure {
@@ -144,6 +231,7 @@ impl ElasticPlasticFailure {
             failure_strain: 0.35,
             cutoff_pressure: -4.0e6,
             tensile_strength: f64::INFINITY,
+            tensile_response: TensileResponse::Fail,
         }
     }
 }
@@ -154,8 +242,7 @@ impl Material for ElasticPlasticFailure {
         let p = log_pressure(self.bulk, vol_ratio);
         if mp.failed {
             // Failed: behaves as a fluid that carries compression only.
-            mp.deviator = [0.0; 6];
-            mp.pressure = p.max(0.0);
+            fail(mp, p);
             return false;
         }
         add_elastic_deviator(&mut mp.deviator, de, self.shear);
@@ -168,21 +255,79 @@ impl Material for ElasticPlasticFailure {
             mp.deviator.iter_mut().for_each(|s| *s *= scale);
             mp.plastic_strain += d_eps_p;
         }
-        mp.pressure = p;
-        let tension = self.tensile_strength.is_finite() && largest_eigenvalue(&mp.deviator) - p >= self.tensile_strength;
-        if mp.plastic_strain >= self.failure_strain || p <= self.cutoff_pressure || tension {
-            mp.failed = true;
-            mp.deviator = [0.0; 6];
-            mp.pressure = p.max(0.0);
+        // The crack's opening strain is not carried by the solid's volume.
+        mp.pressure = p + self.bulk * mp.crack_strain;
+        if let (TensileResponse::Crack { friction }, true) = (self.tensile_response, mp.cracked()) {
+            self.crack_return(mp, friction);
+        }
+        if mp.plastic_strain >= self.failure_strain || mp.pressure <= self.cutoff_pressure || mp.crack_strain >= self.failure_strain {
+            fail(mp, p);
             return true;
         }
         false
+    }
+    fn tensile_strength(&self) -> f64 {
+        self.tensile_strength
+    }
+    fn tensile_failure(&self, mp: &mut MaterialPoint, normal: [f64; 3]) -> bool {
+        match self.tensile_response {
+            TensileResponse::Fail => {
+                fail(mp, mp.pressure);
+                true
+            }
+            TensileResponse::Crack { friction } => {
+                mp.crack_normal = normal;
+                self.crack_return(mp, friction);
+                false
+            }
+        }
     }
     fn bulk_modulus(&self) -> f64 {
         self.bulk
     }
     fn shear_modulus(&self) -> f64 {
         self.shear
+    }
+}
+
+impl ElasticPlasticFailure {
+    /// Return to the crack conditions (fixed smeared crack, normal n):
+    /// 1. normal: the crack takes the strain d e_c = sigma_nn / (K + 4G/3) that brings sigma_nn to
+    ///    zero while it is open (e_c > 0) or opening (sigma_nn > 0), bounded by e_c >= 0 (closed:
+    ///    compression crosses it); the strain d e_c n (x) n leaves the solid's deviator and volume;
+    /// 2. shear: the traction along the crack plane is limited to mu max(-sigma_nn, 0).
+    fn crack_return(&self, mp: &mut MaterialPoint, friction: f64) {
+        let n = mp.crack_normal;
+        let sigma_nn = |mp: &MaterialPoint| {
+            let t = traction(&mp.deviator, &n);
+            t[0] * n[0] + t[1] * n[1] + t[2] * n[2] - mp.pressure
+        };
+        let normal = sigma_nn(mp);
+        if normal > 0.0 || mp.crack_strain > 0.0 {
+            let d_open = (normal / (self.bulk + 4.0 / 3.0 * self.shear)).max(-mp.crack_strain);
+            let dev_nn = [n[0] * n[0], n[1] * n[1], n[2] * n[2], n[0] * n[1], n[1] * n[2], n[2] * n[0]];
+            for i in 0..6 {
+                let iso = if i < 3 { 1.0 / 3.0 } else { 0.0 };
+                mp.deviator[i] -= 2.0 * self.shear * d_open * (dev_nn[i] - iso);
+            }
+            mp.crack_strain += d_open;
+            mp.pressure += self.bulk * d_open;
+        }
+        let normal = sigma_nn(mp);
+        let t = traction(&mp.deviator, &n);
+        let tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
+        let shear: [f64; 3] = std::array::from_fn(|i| t[i] - tn * n[i]);
+        let magnitude = (shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]).sqrt();
+        let limit = friction * (-normal).max(0.0);
+        if magnitude > limit {
+            // Remove the excess traction d = tau (1 - limit/|tau|) along the plane: s -= n d + d n.
+            let f = 1.0 - limit / magnitude;
+            let d = shear.map(|c| c * f);
+            let sym = [2.0 * n[0] * d[0], 2.0 * n[1] * d[1], 2.0 * n[2] * d[2], n[0] * d[1] + d[0] * n[1], n[1] * d[2] + d[1] * n[2], n[2] * d[0] + d[2] * n[0]];
+            for i in 0..6 {
+                mp.deviator[i] -= sym[i];
+            }
+        }
     }
 }
 

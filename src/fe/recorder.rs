@@ -5,7 +5,7 @@
 //!   /time_history/columns   attr `names`: comma-separated; dataset `data` [rows, columns]
 //!   /mesh/coordinates       [nodes, 3] initial; /mesh/hexahedra [elements, 8] i64, 0-based
 //!   /frames/NNNN/           attr time; coordinates, displacement, velocity [nodes, 3]; alive (1/0),
-//!                           plastic_strain, pressure, von_mises [elements]
+//!                           plastic_strain, pressure, von_mises, cracked (1/0), crack_strain [elements]
 
 use std::path::{Path, PathBuf};
 
@@ -22,7 +22,7 @@ pub struct Recorder {
 }
 
 const NODE_FIELDS: [(&str, usize); 3] = [(io::FRAME_COORDINATES, 3), ("displacement", 3), ("velocity", 3)];
-const CELL_FIELDS: [(&str, usize); 4] = [("alive", 1), ("plastic_strain", 1), ("pressure", 1), ("von_mises", 1)];
+const CELL_FIELDS: [(&str, usize); 6] = [("alive", 1), ("plastic_strain", 1), ("pressure", 1), ("von_mises", 1), ("cracked", 1), ("crack_strain", 1)];
 
 impl Recorder {
     pub fn new(sim: &Simulation, dir: &Path, case_toml: &str) -> Result<Recorder, IoError> {
@@ -113,6 +113,8 @@ impl Recorder {
         g.put("plastic_strain", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.plastic_strain).collect())?);
         g.put("pressure", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.pressure).collect())?);
         g.put("von_mises", Dataset::f64(&[n_el], els.iter().map(|e| von_mises(&e.mp.deviator)).collect())?);
+        g.put("cracked", Dataset::f64(&[n_el], els.iter().map(|e| if e.mp.cracked() { 1.0 } else { 0.0 }).collect())?);
+        g.put("crack_strain", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.crack_strain).collect())?);
         self.frames.push(XdmfFrame {
             time: sim.time,
             h5_group: name,

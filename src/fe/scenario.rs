@@ -20,7 +20,7 @@ use std::path::Path;
 use crate::case::{Case, TensileFailure, Erosion, FarEdges, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
-use crate::fe::material::{Elastic, ElasticPlasticFailure};
+use crate::fe::material::{Elastic, ElasticPlasticFailure, TensileResponse};
 use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError, VoxelGrid};
 use crate::fe::hex8::Vec3;
 use crate::fe::rigid::RigidBody;
@@ -43,18 +43,25 @@ pub fn material(case: &Case) -> MaterialModel {
             failure_strain: m.failure_strain,
             cutoff_pressure: m.cutoff_pressure,
             tensile_strength: tensile_strength(case),
+            tensile_response: match m.tensile_failure {
+                TensileFailure::Crack => TensileResponse::Crack { friction: case.fe.contact.self_friction },
+                TensileFailure::None | TensileFailure::FlexuralStrength => TensileResponse::Fail,
+            },
         }),
     }
 }
 
-/// Principal-stress failure of the FE ice (`fe.material.tensile_failure`). With one-point
-/// bricks the stress is sampled at each element's centre; in linear bending of n layers the
-/// outer layer's centre sits at (n-1)/n of the half-thickness, so an element failing at
-/// sigma_f (n-1)/n makes the sheet fail when its extreme fibre reaches the flexural strength.
+/// Principal-stress failure of the FE ice (`fe.material.tensile_failure`), sampled where the
+/// element can see the extreme fibre: with the physical hourglass form at the brick's corners
+/// (centre stress plus the bending of its hourglass modes, `element::corner_tension`), so at
+/// sigma_f itself; with the viscous and stiffness forms at the centre only, where in linear
+/// bending of n layers the outer layer's centre sits at (n-1)/n of the half-thickness, so at
+/// sigma_f (n-1)/n.
 pub fn tensile_strength(case: &Case) -> f64 {
     match case.fe.material.tensile_failure {
         TensileFailure::None => f64::INFINITY,
-        TensileFailure::FlexuralStrength => {
+        TensileFailure::FlexuralStrength | TensileFailure::Crack if case.fe.hourglass.form == CaseHourglass::Physical => case.ice.flexural_strength,
+        TensileFailure::FlexuralStrength | TensileFailure::Crack => {
             let n = case.fe.layers.max(2) as f64;
             case.ice.flexural_strength * (n - 1.0) / n
         }
