@@ -1,7 +1,7 @@
 //! The numerical watchdog's limits come from the case (fe.max_energy_error,
 //! fe.min_time_step_fraction): a run whose stable step falls below the fraction stops with exit
 //! status 3 and a message naming the key, the controlling element and the time; summary.json
-//! records the same message and results.h5 is kept.
+//! records the same message and results.h5 is kept, ending with a frame of the state it stopped at.
 
 use std::process::Command;
 
@@ -25,6 +25,9 @@ fn time_step_collapse_limit_is_read_from_the_case() {
     assert_eq!(s["status"], "failed");
     assert!(s["error"].as_str().unwrap().contains("fe.min_time_step_fraction"));
     assert!(out.join("results.h5").is_file());
+    // The last frame is the state the watchdog stopped at (frames every 0.02 s: only the
+    // initial one would be due).
+    assert_eq!(s["frames"], 2, "{s}");
     // The default fraction lets the same run complete.
     let o = Command::new(env!("CARGO_BIN_EXE_shipice")).args(["run", PLATE, "--quiet", "--out", out.to_str().unwrap(), "--set", "run.end_time=0.05"]).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

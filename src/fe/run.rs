@@ -167,6 +167,8 @@ fn drive(
         // Land exactly on frame times and on the end time.
         sim.dt = sim.dt.min(schedule.next_frame.min(end) - sim.time).max(1e-3 * sim.dt_initial);
         if let Err(e) = sim.step() {
+            // The state the watchdog stopped at, as the last frame: where it went wrong.
+            rec.record_frame(&sim)?;
             failure = Some(e);
             break;
         }
