@@ -28,7 +28,8 @@ impl Recorder {
     pub fn new(sim: &Simulation, dir: &Path, case_toml: &str) -> Result<Recorder, IoError> {
         let mut columns: Vec<String> = [
             "time", "dt", "kinetic_energy", "internal_energy", "hourglass_energy", "eroded_energy",
-            "contact_energy", "external_work", "energy_error", "eroded_elements",
+            "contact_energy", "external_work", "energy_error", "eroded_elements", "cracked_elements",
+            "cracked_hourglass_energy",
         ]
         .map(String::from)
         .to_vec();
@@ -78,6 +79,11 @@ impl Recorder {
             e.error(),
             sim.eroded_count as f64,
         ]);
+        // Live cracked bricks and their hourglass energy: with the viscous damping of a cracked
+        // brick (element.rs) part of the work done on the ice goes there.
+        let cracked = sim.elements.iter().filter(|e| e.alive && e.mp.cracked());
+        let (count, energy) = cracked.fold((0.0, 0.0), |(n, w), e| (n + 1.0, w + e.hourglass_energy));
+        self.rows.extend_from_slice(&[count, energy]);
         for r in &sim.reactions {
             self.rows.extend_from_slice(r);
         }
