@@ -31,6 +31,7 @@ use super::edge::IceEdge;
 use super::edge_bounds::EdgeBounds;
 use super::geometry::{cross, dist, dot, left, nearest_on_segment, point_segment_distance, sub, Pose, P2};
 use super::hull_line::{Crossing, HullLine};
+use super::near_hull::NearHull;
 
 /// How the crushing pressure is found.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -147,47 +148,33 @@ pub fn slant_length(depth: f64, flare: f64, thickness: f64) -> f64 {
 
 /// The contact zones of the hull at `pose` (at rest vertically) with every ice-edge polyline.
 pub fn zones(edge: &IceEdge, hull: &HullLine, pose: &Pose, thickness: f64) -> Vec<Zone> {
-    zones_within(edge, &EdgeBounds::new(edge), hull, pose, &Rise::default(), thickness)
+    let near = NearHull::new(edge, &EdgeBounds::new(edge), hull, pose);
+    zones_within(edge, &near, hull, pose, &Rise::default(), thickness)
 }
 
-/// `zones` with the ship's vertical motions `rise` and the edge's chunk boxes kept by the
-/// caller (`Simulation`): only the edge segments of boxes that meet the global bounding box of
-/// the hull line in this pose are transformed to ship axes and tested. The zones are found with
-/// the waterline at rest; the heave, roll and pitch enter the depths: the indentation at a hull
-/// point is its depth behind the line at rest less `Rise::inward_shift` (a rising bow crushes
-/// less). Ice outside the line at rest that a sinking hull would reach is not seen.
-pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: &Pose, rise: &Rise, thickness: f64) -> Vec<Zone> {
+/// `zones` with the ship's vertical motions `rise` and the list of the edge segments near the
+/// hull kept by the caller (`Simulation`), which must cover `edge` and `pose`
+/// (`NearHull::covers`): only those segments are transformed to ship axes and tested for
+/// crossings (the others have none).
+/// The zones are found with the waterline at rest; the heave, roll and pitch enter the depths:
+/// the indentation at a hull point is its depth behind the line at rest less
+/// `Rise::inward_shift` (a rising bow crushes less). Ice outside the line at rest that a
+/// sinking hull would reach is not seen.
+pub fn zones_within(edge: &IceEdge, near: &NearHull, hull: &HullLine, pose: &Pose, rise: &Rise, thickness: f64) -> Vec<Zone> {
     let mut out = Vec::new();
     let mut hits = Vec::new();
+    // Crossings along a polyline: (segment, crossing).
+    let mut all: Vec<(usize, Crossing)> = Vec::new();
     let (sin, cos) = pose.yaw.sin_cos();
     let to_ship = |p: P2| {
         let d = sub(p, pose.origin);
         [cos * d[0] + sin * d[1], -sin * d[0] + cos * d[1]]
     };
-    let corners = [[hull.lo[0], hull.lo[1]], [hull.hi[0], hull.lo[1]], [hull.hi[0], hull.hi[1]], [hull.lo[0], hull.hi[1]]].map(|c| pose.to_global(c));
-    let region = corners.iter().fold([f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY], |b, p| [b[0].min(p[0]), b[1].max(p[0]), b[2].min(p[1]), b[3].max(p[1])]);
-    let mut local: Vec<P2> = Vec::new();
     for (k, q) in edge.polylines.iter().enumerate() {
-        let near = bounds.near_segments(k, q, region);
-        let (Some(first), Some(last)) = (near.first(), near.last()) else { continue };
-        // Ship-axes nodes first.start ..= last.end, numbered from `offset`; only those of the near
-        // segments are computed, the others are never read (a zone's nodes lie inside the hull,
-        // so on near segments).
-        let offset = first.start;
-        local.clear();
-        local.resize(last.end + 1 - offset, [f64::NAN; 2]);
-        // Crossings along the polyline: (segment - offset, crossing).
-        let mut all: Vec<(usize, Crossing)> = Vec::new();
-        for range in &near {
-            for j in range.clone() {
-                for i in [j, j + 1] {
-                    if local[i - offset][0].is_nan() {
-                        local[i - offset] = to_ship(q[i]);
-                    }
-                }
-                hull.crossings(local[j - offset], local[j + 1 - offset], &mut hits);
-                all.extend(hits.iter().map(|&c| (j - offset, c)));
-            }
+        all.clear();
+        for &j in near.segments(k) {
+            hull.crossings(to_ship(q[j]), to_ship(q[j + 1]), &mut hits);
+            all.extend(hits.iter().map(|&c| (j, c)));
         }
         if all.is_empty() {
             continue;
@@ -198,7 +185,7 @@ pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: 
             if !inside {
                 entry = Some((j, c));
             } else if let Some((je, ce)) = entry.take() {
-                if let Some(z) = zone(k, offset, &local, hull, (pose, rise), (je, ce), (j, c), thickness) {
+                if let Some(z) = zone(k, q, &to_ship, hull, (pose, rise), (je, ce), (j, c), thickness) {
                     out.push(z);
                 }
             }
@@ -208,18 +195,18 @@ pub fn zones_within(edge: &IceEdge, bounds: &EdgeBounds, hull: &HullLine, pose: 
     out
 }
 
-/// The zone between entry `e` and exit `x`; None when its hull arc would be longer than half
-/// the waterline, which no real contact is: a crossing pair made by round-off (an edge node
-/// exactly on the hull line) rather than by ice inside the hull. `local` holds the polyline's
-/// nodes in ship axes from node `offset` on; the segment numbers of `e` and `x` count from there.
-fn zone(k: usize, offset: usize, local: &[P2], hull: &HullLine, (pose, rise): (&Pose, &Rise), e: (usize, Crossing), x: (usize, Crossing), h: f64) -> Option<Zone> {
+/// The zone between entry `e` and exit `x` on polyline `k` = `q` (global axes; `to_ship` maps
+/// its nodes to ship axes); None when its hull arc would be longer than half the waterline,
+/// which no real contact is: a crossing pair made by round-off (an edge node exactly on the hull
+/// line) rather than by ice inside the hull.
+fn zone(k: usize, q: &[P2], to_ship: &impl Fn(P2) -> P2, hull: &HullLine, (pose, rise): (&Pose, &Rise), e: (usize, Crossing), x: (usize, Crossing), h: f64) -> Option<Zone> {
     let point_on = |(j, c): (usize, Crossing)| {
-        let (a, b) = (local[j], local[j + 1]);
+        let (a, b) = (to_ship(q[j]), to_ship(q[j + 1]));
         [a[0] + c.t * (b[0] - a[0]), a[1] + c.t * (b[1] - a[1])]
     };
     // Edge chain E, interior nodes, X (ship axes).
     let mut chain = vec![point_on(e)];
-    chain.extend_from_slice(&local[e.0 + 1..=x.0]);
+    chain.extend(q[e.0 + 1..=x.0].iter().map(|&p| to_ship(p)));
     chain.push(point_on(x));
     // Depth at a hull point: along the inward normal to the edge chain (the indentation of seed
     // 000 Fig. 2.4), or the nearest distance where that ray misses the chain.
@@ -334,8 +321,8 @@ fn zone(k: usize, offset: usize, local: &[P2], hull: &HullLine, (pose, rise): (&
     }
     Some(Zone {
         polyline: k,
-        entry_segment: e.0 + offset,
-        exit_segment: x.0 + offset,
+        entry_segment: e.0,
+        exit_segment: x.0,
         centre: pose.to_global(centre),
         hull_points: arc.iter().map(|&(p, _)| pose.to_global(p)).collect(),
         pieces,
@@ -421,6 +408,10 @@ mod tests {
         HullLine::new(&Waterline { z: 0.0, nodes, segment_normals: normals }, [0.0, 0.0])
     }
 
+    fn near(edge: &IceEdge, hull: &HullLine, pose: &Pose) -> NearHull {
+        NearHull::new(edge, &EdgeBounds::new(edge), hull, pose)
+    }
+
     #[test]
     fn wedge_cusp_area_matches_seed_000_triangle_case_1() {
         // A 90-deg ice cusp with its tip 0.4 m inside the bow side x = 5: Lh = 0.8, Ld = 0.4.
@@ -451,13 +442,13 @@ mod tests {
         let at_rest = zones(&cusp(0.2), &hull, &pose, 1.0)[0].area;
         let heave = 0.2 * flare.tan();
         for rise in [Rise { heave, ..Rise::default() }, Rise { pitch: -heave / 5.0, ..Rise::default() }] {
-            let z = &zones_within(&cusp(0.4), &EdgeBounds::new(&cusp(0.4)), &hull, &pose, &rise, 1.0)[0];
+            let z = &zones_within(&cusp(0.4), &near(&cusp(0.4), &hull, &pose), &hull, &pose, &rise, 1.0)[0];
             assert!((z.area - at_rest).abs() < 1e-12, "{rise:?}: {} vs {at_rest}", z.area);
             assert!((z.max_depth - 0.2).abs() < 1e-12);
             let loaded: f64 = z.pieces.iter().map(|p| p.length).sum();
             assert!((loaded - 0.4).abs() < 1e-12, "loaded length {loaded}");
         }
-        let shallow = zones_within(&cusp(0.1), &EdgeBounds::new(&cusp(0.1)), &hull, &pose, &Rise { heave, ..Rise::default() }, 1.0);
+        let shallow = zones_within(&cusp(0.1), &near(&cusp(0.1), &hull, &pose), &hull, &pose, &Rise { heave, ..Rise::default() }, 1.0);
         assert!(shallow[0].pieces.is_empty() && shallow[0].area == 0.0);
     }
 

@@ -1,7 +1,8 @@
 //! Bounding boxes over runs of `CHUNK` segments of each ice-edge polyline, so that the contact
-//! search skips the far parts of a long edge (the channel sides left behind the ship grow with
-//! the distance run) without visiting their nodes. Kept by the simulation and refreshed for a
-//! polyline whenever its nodes change (a crack, or crushed ice cleared).
+//! search (its list of the segments near the hull, `near_hull`) skips the far parts of a long
+//! edge (the channel sides left behind the ship grow with the distance run) without visiting
+//! their nodes. Kept by the simulation and refreshed for a polyline whenever its nodes change
+//! (a crack, or crushed ice cleared).
 
 use super::edge::IceEdge;
 use super::geometry::P2;

@@ -7,6 +7,10 @@
 use super::geometry::{cross, dist, segment_intersection, sub, P2};
 use crate::hull::waterline::{flare_angle_of, Waterline};
 
+/// Most grid cells along the hull's length or breadth (bounds the grid of a finely resampled
+/// waterline).
+const MAX_CELLS_ALONG: f64 = 1024.0;
+
 /// One waterline segment i -> i+1.
 #[derive(Debug, Clone, Copy)]
 pub struct HullSegment {
@@ -26,7 +30,10 @@ pub struct HullLine {
     cell: f64,
     nx: usize,
     ny: usize,
-    cells: Vec<Vec<u32>>,
+    /// The hull segments under each grid cell (row-major, x fastest): those of cell c are
+    /// `cell_segments[cell_start[c]..cell_start[c + 1]]`, so a run of cells in a row is one slice.
+    cell_start: Vec<u32>,
+    cell_segments: Vec<u32>,
 }
 
 /// A crossing of an ice-edge segment with the hull line: `t` along the edge segment, hull
@@ -71,20 +78,48 @@ impl HullLine {
                 hi[k] = hi[k].max(s.a[k]);
             }
         }
-        let cell = ((hi[0] - lo[0]).max(hi[1] - lo[1]) / 64.0).max(0.5);
+        let perimeter: f64 = segments.iter().map(|s| dist(s.a, s.b)).sum();
+        // Cells of the mean segment length: an occupied cell holds one or two hull segments,
+        // and the cells that hold any hug the line (`may_cross` keeps few far edge segments).
+        let cell = (perimeter / n as f64).max((hi[0] - lo[0]).max(hi[1] - lo[1]) / MAX_CELLS_ALONG);
         let nx = ((hi[0] - lo[0]) / cell).floor() as usize + 1;
         let ny = ((hi[1] - lo[1]) / cell).floor() as usize + 1;
-        let perimeter = segments.iter().map(|s| dist(s.a, s.b)).sum();
-        let mut line = HullLine { segments, lo, hi, perimeter, cell, nx, ny, cells: vec![Vec::new(); nx * ny] };
-        let ranges: Vec<_> = line.segments.iter().map(|s| line.cell_range(s.a, s.b)).collect();
-        for (i, &(i0, j0, i1, j1)) in ranges.iter().enumerate() {
+        let mut line = HullLine { segments, lo, hi, perimeter, cell, nx, ny, cell_start: Vec::new(), cell_segments: Vec::new() };
+        line.fill_cells();
+        line
+    }
+
+    /// Lists each hull segment under every cell its box covers (`cell_start`, `cell_segments`).
+    fn fill_cells(&mut self) {
+        let ranges: Vec<_> = self.segments.iter().map(|s| self.cell_range(s.a, s.b)).collect();
+        let mut count = vec![0u32; self.nx * self.ny + 1];
+        for &(i0, j0, i1, j1) in &ranges {
             for j in j0..=j1 {
-                for ii in i0..=i1 {
-                    line.cells[j * nx + ii].push(i as u32);
+                count[j * self.nx + i0..=j * self.nx + i1].iter_mut().for_each(|c| *c += 1);
+            }
+        }
+        // Exclusive prefix sum: count[c] becomes the start of cell c.
+        let mut start = 0;
+        for c in count.iter_mut() {
+            (*c, start) = (start, start + *c);
+        }
+        let mut next = count.clone();
+        self.cell_segments = vec![0; start as usize];
+        for (k, &(i0, j0, i1, j1)) in ranges.iter().enumerate() {
+            for j in j0..=j1 {
+                for c in j * self.nx + i0..=j * self.nx + i1 {
+                    self.cell_segments[next[c] as usize] = k as u32;
+                    next[c] += 1;
                 }
             }
         }
-        line
+        self.cell_start = count;
+    }
+
+    /// The hull segments under cells i0..=i1 of row j (a segment over several is repeated).
+    fn row_segments(&self, j: usize, i0: usize, i1: usize) -> &[u32] {
+        let row = j * self.nx;
+        &self.cell_segments[self.cell_start[row + i0] as usize..self.cell_start[row + i1 + 1] as usize]
     }
 
     fn cell_range(&self, a: P2, b: P2) -> (usize, usize, usize, usize) {
@@ -104,6 +139,20 @@ impl HullLine {
         a[0].max(b[0]) >= self.lo[0] && a[0].min(b[0]) <= self.hi[0] && a[1].max(b[1]) >= self.lo[1] && a[1].min(b[1]) <= self.hi[1]
     }
 
+    /// Whether some segment within `margin` of a->b (ship axes) may cross the hull line: its
+    /// box grown by `margin` meets the hull's box and a grid cell that holds a hull segment.
+    /// When not, `crossings` finds nothing on any such segment (it only tests the hull
+    /// segments of the cells under its box).
+    pub fn may_cross(&self, a: P2, b: P2, margin: f64) -> bool {
+        let lo = [a[0].min(b[0]) - margin, a[1].min(b[1]) - margin];
+        let hi = [a[0].max(b[0]) + margin, a[1].max(b[1]) + margin];
+        if !self.near(lo, hi) {
+            return false;
+        }
+        let (i0, j0, i1, j1) = self.cell_range(lo, hi);
+        (j0..=j1).any(|j| !self.row_segments(j, i0, i1).is_empty())
+    }
+
     /// Crossings of the ice-edge segment a->b (ship axes) with the hull line, sorted along a->b.
     pub fn crossings(&self, a: P2, b: P2, out: &mut Vec<Crossing>) {
         out.clear();
@@ -112,18 +161,16 @@ impl HullLine {
         }
         let (i0, j0, i1, j1) = self.cell_range(a, b);
         for j in j0..=j1 {
-            for i in i0..=i1 {
-                for &k in &self.cells[j * self.nx + i] {
-                    let k = k as usize;
-                    // A hull segment listed in several of these cells is tested once (a
-                    // segment crosses a->b at most once; `out` holds a few entries).
-                    if out.iter().any(|c| c.segment == k) {
-                        continue;
-                    }
-                    let s = &self.segments[k];
-                    if let Some((t, u)) = segment_intersection(a, b, s.a, s.b) {
-                        out.push(Crossing { t, segment: k, s: u });
-                    }
+            for &k in self.row_segments(j, i0, i1) {
+                let k = k as usize;
+                // A hull segment listed in several of these cells is tested once (a
+                // segment crosses a->b at most once; `out` holds a few entries).
+                if out.iter().any(|c| c.segment == k) {
+                    continue;
+                }
+                let s = &self.segments[k];
+                if let Some((t, u)) = segment_intersection(a, b, s.a, s.b) {
+                    out.push(Crossing { t, segment: k, s: u });
                 }
             }
         }
@@ -164,7 +211,7 @@ impl HullLine {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::hull::waterline::{Waterline, WaterlineNode};
 

@@ -4,7 +4,8 @@
 //!
 //! Rooms: `geometry` (plane vectors, pose), `hull_line` (the waterline as the model sees it),
 //! `edge` (the ice edge and its cracks), `edge_bounds` (boxes that let the contact search skip
-//! the far edge), `contact` (zones, crushed area, forces), `bending`
+//! the far edge), `near_hull` (the edge segments that can reach the hull line over several
+//! steps), `contact` (zones, crushed area, forces), `bending`
 //! (failure load and crack radius), `beam` (the dynamic beam behind the rate-dependent
 //! criterion), `ship` (the rigid-body equations), `simulation` (the step), `setup` (from a
 //! case), `run` (the driver and output).
@@ -16,6 +17,7 @@ pub mod edge;
 pub mod edge_bounds;
 pub mod geometry;
 pub mod hull_line;
+pub mod near_hull;
 pub mod run;
 pub mod setup;
 pub mod ship;

@@ -14,6 +14,7 @@ use super::edge::{Crack, IceEdge};
 use super::edge_bounds::EdgeBounds;
 use super::geometry::{add, dist, dot, nearest_on_segment, scale, sub, Pose, P2};
 use super::hull_line::HullLine;
+use super::near_hull::NearHull;
 use super::ship::{ShipModel, ShipState, HEAVE, PITCH, ROLL, SURGE, YAW};
 
 /// Largest enlargement of a crack radius to enclose its contact (`Simulation::evaluate`).
@@ -128,6 +129,9 @@ pub struct Simulation {
     pub edge: IceEdge,
     /// Chunk boxes of `edge`, refreshed where a step changes it.
     bounds: EdgeBounds,
+    /// The edge segments that can reach the hull line near the current pose, remade by `step`
+    /// where the ship leaves it and dropped where a step changes the edge.
+    near: NearHull,
     pub hull: HullLine,
     pub ship: ShipModel,
     pub state: ShipState,
@@ -159,7 +163,8 @@ impl std::error::Error for StepError {}
 impl Simulation {
     pub fn new(edge: IceEdge, hull: HullLine, ship: ShipModel, state: ShipState, params: Params) -> Simulation {
         let bounds = EdgeBounds::new(&edge);
-        let mut sim = Simulation { edge, bounds, hull, ship, state, params, time: 0.0, steps: 0, last: Evaluation::default(), iterations: 0, unconverged_steps: 0, breaks: Vec::new() };
+        let near = NearHull::new(&edge, &bounds, &hull, &Self::pose(&state));
+        let mut sim = Simulation { edge, bounds, near, hull, ship, state, params, time: 0.0, steps: 0, last: Evaluation::default(), iterations: 0, unconverged_steps: 0, breaks: Vec::new() };
         sim.last = sim.evaluate(&sim.state);
         sim
     }
@@ -173,15 +178,23 @@ impl Simulation {
         Self::pose(s).to_global([self.params.stem_x, 0.0])[0] - self.params.ice_edge_x
     }
 
-    /// Step 1: all forces at state `s` (module header).
+    /// Step 1: all forces at state `s` (module header). The contact search uses the kept
+    /// near-hull list where it covers the pose, else (a state away from the run's) a new one.
     pub fn evaluate(&self, s: &ShipState) -> Evaluation {
         let p = &self.params;
         let pose = Self::pose(s);
+        let fresh;
+        let near = if self.near.covers(&self.edge, &pose) {
+            &self.near
+        } else {
+            fresh = NearHull::new(&self.edge, &self.bounds, &self.hull, &pose);
+            &fresh
+        };
         let v = s.velocity;
         let velocity_at = |q: P2| [v[SURGE] - v[YAW] * q[1], v[1] + v[YAW] * q[0]];
         let mut out = Evaluation::default();
         let rise = Rise { heave: s.position[HEAVE], roll: s.position[ROLL], pitch: s.position[PITCH] };
-        for zone in contact::zones_within(&self.edge, &self.bounds, &self.hull, &pose, &rise, p.contact.thickness) {
+        for zone in contact::zones_within(&self.edge, near, &self.hull, &pose, &rise, p.contact.thickness) {
             let mut force = contact::zone_force(&zone, &p.contact, p.waterline_height, velocity_at);
             let speed = 0.5 * (force.normal_speed_first + force.normal_speed_last);
             let (radius, rate) = bending::crack_radius(p.criterion, &p.bending, &p.ice, speed, force.flare_mean);
@@ -221,6 +234,16 @@ impl Simulation {
         out
     }
 
+    /// `evaluate` at a state of the run, remaking the near-hull list first where the ship has
+    /// left it.
+    fn evaluate_on_path(&mut self, s: &ShipState) -> Evaluation {
+        let pose = Self::pose(s);
+        if !self.near.covers(&self.edge, &pose) {
+            self.near.remake(&self.edge, &self.bounds, &self.hull, &pose);
+        }
+        self.evaluate(s)
+    }
+
     /// Steps 2-3: one time step (module header).
     pub fn step(&mut self) -> Result<(), StepError> {
         let dt = self.params.dt;
@@ -229,13 +252,13 @@ impl Simulation {
         let any_free = self.ship.free.iter().any(|&f| f);
         let mut a1 = a0;
         let mut s1 = self.ship.advance(&s0, &a0, &a1, dt);
-        let mut e1 = self.evaluate(&s1);
+        let mut e1 = self.evaluate_on_path(&s1);
         let mut iterations = 1;
         let mut converged = !any_free;
         while !converged && iterations < self.params.max_iterations {
             a1 = self.ship.acceleration(&s1, &e1.total());
             s1 = self.ship.advance(&s0, &a0, &a1, dt);
-            let e = self.evaluate(&s1);
+            let e = self.evaluate_on_path(&s1);
             converged = self.force_change(&e1, &e) <= self.params.tolerance;
             e1 = e;
             iterations += 1;
@@ -256,7 +279,7 @@ impl Simulation {
         self.break_ice(&e1);
         let cleared = self.clear_crushed_ice(&e1);
         // Forces at the start of the next step see the new edge.
-        self.last = if cleared || e1.zones.iter().any(|z| z.broken) { self.evaluate(&self.state) } else { e1 };
+        self.last = if cleared || e1.zones.iter().any(|z| z.broken) { self.evaluate_on_path(&s1) } else { e1 };
         Ok(())
     }
 
@@ -307,6 +330,7 @@ impl Simulation {
             }
             if moved_here {
                 self.bounds.refresh(&self.edge, z.zone.polyline);
+                self.near.invalidate();
                 moved = true;
             }
         }
@@ -328,6 +352,7 @@ impl Simulation {
             }
             let area = self.edge.apply(&z.crack);
             self.bounds.refresh(&self.edge, z.crack.polyline);
+            self.near.invalidate();
             limit = Some((z.crack.polyline, z.crack.first_kept));
             self.breaks.push(BreakEvent {
                 time: self.time,
