@@ -120,8 +120,15 @@ impl IceEdge {
     }
 }
 
+/// Nodes closer than this are one, m.
+const SAME_NODE: f64 = 1e-9;
+
+/// Pushes `p` unless it is the last node again. A coordinate difference above `SAME_NODE`
+/// decides it without the square root: the computed distance is never below either
+/// (sqrt(x * x) is |x| in floating point, and rounding keeps the order).
 fn push_distinct(v: &mut Vec<P2>, p: P2) {
-    if v.last().is_none_or(|&l| dist(l, p) > 1e-9) {
+    let apart = |l: P2| (l[0] - p[0]).abs() > SAME_NODE || (l[1] - p[1]).abs() > SAME_NODE || dist(l, p) > SAME_NODE;
+    if v.last().is_none_or(|&l| apart(l)) {
         v.push(p);
     }
 }

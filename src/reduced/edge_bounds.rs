@@ -19,16 +19,20 @@ pub struct EdgeBounds {
     polylines: Vec<(usize, Vec<Box2>)>,
 }
 
+fn chunks(q: &[P2]) -> usize {
+    q.len().saturating_sub(1).div_ceil(CHUNK)
+}
+
+/// Box of chunk c: nodes c CHUNK ..= (c + 1) CHUNK (or the last node).
+fn chunk_box(q: &[P2], c: usize) -> Box2 {
+    let nodes = &q[c * CHUNK..=((c + 1) * CHUNK).min(q.len() - 1)];
+    nodes.iter().fold([f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY], |b, p| {
+        [b[0].min(p[0]), b[1].max(p[0]), b[2].min(p[1]), b[3].max(p[1])]
+    })
+}
+
 fn boxes(q: &[P2]) -> Vec<Box2> {
-    let segments = q.len().saturating_sub(1);
-    (0..segments.div_ceil(CHUNK))
-        .map(|c| {
-            let nodes = &q[c * CHUNK..=((c + 1) * CHUNK).min(segments)];
-            nodes.iter().fold([f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY], |b, p| {
-                [b[0].min(p[0]), b[1].max(p[0]), b[2].min(p[1]), b[3].max(p[1])]
-            })
-        })
-        .collect()
+    (0..chunks(q)).map(|c| chunk_box(q, c)).collect()
 }
 
 impl EdgeBounds {
@@ -36,10 +40,21 @@ impl EdgeBounds {
         EdgeBounds { polylines: edge.polylines.iter().map(|q| (q.len(), boxes(q))).collect() }
     }
 
-    /// Recomputes the boxes of polyline `k` (after its nodes changed).
-    pub fn refresh(&mut self, edge: &IceEdge, k: usize) {
+    /// Recomputes the boxes of polyline `k` after its nodes `changed` (non-empty) changed, the
+    /// others keeping their places: only the chunks holding changed nodes. A crack shifts the
+    /// nodes after it, so it passes the whole rest of the polyline; crushed ice cleared moves a
+    /// few nodes in place, and the boxes of a long edge elsewhere are not redone.
+    pub fn refresh(&mut self, edge: &IceEdge, k: usize, changed: std::ops::Range<usize>) {
         let q = &edge.polylines[k];
-        self.polylines[k] = (q.len(), boxes(q));
+        let (nodes, boxes) = &mut self.polylines[k];
+        *nodes = q.len();
+        boxes.resize(chunks(q), [0.0; 4]);
+        // Node i ends chunk (i - 1) / CHUNK and starts chunk i / CHUNK.
+        let first = changed.start.saturating_sub(1) / CHUNK;
+        let end = ((changed.end - 1) / CHUNK + 1).min(boxes.len());
+        for c in first..end {
+            boxes[c] = chunk_box(q, c);
+        }
     }
 
     /// The segment ranges j0..j1 (segment j joins nodes j and j + 1) of polyline `q` = number
@@ -78,5 +93,22 @@ mod tests {
         let mut longer = q.clone();
         longer.push([100.0, 0.0]);
         assert_eq!(b.near_segments(0, &longer, [38.0, 42.0, 3.0, 7.0]), vec![0..100]);
+    }
+
+    /// Refreshing the changed nodes gives the boxes made anew: nodes moved in place (one at a
+    /// chunk's end, shared with the next chunk), and a tail replaced by a shorter one.
+    #[test]
+    fn refresh_of_changed_nodes_equals_new_boxes() {
+        let mut edge = IceEdge { polylines: vec![(0..100).map(|i| [i as f64, 0.0]).collect()], spacing: 1.0 };
+        let mut b = EdgeBounds::new(&edge);
+        edge.polylines[0][64][1] = 3.0;
+        edge.polylines[0][65][1] = -2.0;
+        b.refresh(&edge, 0, 64..66);
+        assert_eq!(b, EdgeBounds::new(&edge));
+        let q = &mut edge.polylines[0];
+        q.truncate(40);
+        q.extend((0..10).map(|i| [40.0 + i as f64, 5.0]));
+        b.refresh(&edge, 0, 40..50);
+        assert_eq!(b, EdgeBounds::new(&edge));
     }
 }

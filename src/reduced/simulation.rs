@@ -329,7 +329,7 @@ impl Simulation {
                 }
             }
             if moved_here {
-                self.bounds.refresh(&self.edge, z.zone.polyline);
+                self.bounds.refresh(&self.edge, z.zone.polyline, z.zone.entry_segment + 1..z.zone.exit_segment + 1);
                 self.near.invalidate();
                 moved = true;
             }
@@ -351,7 +351,8 @@ impl Simulation {
                 }
             }
             let area = self.edge.apply(&z.crack);
-            self.bounds.refresh(&self.edge, z.crack.polyline);
+            // The nodes up to first_kept stay; the rest may have moved along (`IceEdge::apply`).
+            self.bounds.refresh(&self.edge, z.crack.polyline, z.crack.first_kept + 1..self.edge.polylines[z.crack.polyline].len());
             self.near.invalidate();
             limit = Some((z.crack.polyline, z.crack.first_kept));
             self.breaks.push(BreakEvent {
