@@ -52,8 +52,8 @@ impl EdgeBounds {
         // Node i ends chunk (i - 1) / CHUNK and starts chunk i / CHUNK.
         let first = changed.start.saturating_sub(1) / CHUNK;
         let end = ((changed.end - 1) / CHUNK + 1).min(boxes.len());
-        for c in first..end {
-            boxes[c] = chunk_box(q, c);
+        for (c, b) in boxes.iter_mut().enumerate().take(end).skip(first) {
+            *b = chunk_box(q, c);
         }
     }
 

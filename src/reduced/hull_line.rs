@@ -107,9 +107,9 @@ impl HullLine {
         self.cell_segments = vec![0; start as usize];
         for (k, &(i0, j0, i1, j1)) in ranges.iter().enumerate() {
             for j in j0..=j1 {
-                for c in j * self.nx + i0..=j * self.nx + i1 {
-                    self.cell_segments[next[c] as usize] = k as u32;
-                    next[c] += 1;
+                for slot in &mut next[j * self.nx + i0..=j * self.nx + i1] {
+                    self.cell_segments[*slot as usize] = k as u32;
+                    *slot += 1;
                 }
             }
         }
