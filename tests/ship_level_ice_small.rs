@@ -20,7 +20,9 @@
 //! - the peak stays below 10 Lindqvist (the tank tests' peak/mean is 1.6; a single coarse
 //!   element crushed at the stem may reach a few times the mean);
 //! - the split is consistent: only the bow (forward of the fore shoulder) has touched the ice;
-//! - the run is repeatable: 1 and 2 threads give bit-identical summaries of the resistance.
+//! - the run is repeatable: 1 and 2 threads give bit-identical summaries of the resistance;
+//! - with the smeared crack (`fe.material.tensile_failure = "crack"`) the sheet cracks and
+//!   resists less than without, repeatably over threads.
 
 use shipice::case::load_str;
 use shipice::empirical::{lindqvist, LindqvistInput};
@@ -33,11 +35,12 @@ fn hull() -> HullParticulars {
     HullParticulars::new(30.0, 4.2, 1.9, 30.0, 21.0, 0.72, 0.25)
 }
 
-fn run(hull_file: &std::path::Path, threads: usize) -> serde_json::Value {
+fn run(hull_file: &std::path::Path, threads: usize, tensile_failure: &str) -> serde_json::Value {
     let text = format!(
         r#"mode = "fe"
 [ice]
 thickness = {THICKNESS}
+flexural_strength = 540e3
 [ship]
 speed = {SPEED}
 hull_file = "{}"
@@ -49,6 +52,8 @@ layers = 2
 max_energy_error = 0.10
 [fe.hourglass]
 form = "physical"
+[fe.material]
+tensile_failure = "{tensile_failure}"
 [fe.sheet]
 length = 10.0
 width = 14.0
@@ -61,7 +66,7 @@ threads = {threads}
         hull_file.display()
     );
     let loaded = load_str(&text, "ship_level_ice_small.toml", &[]).expect("the case loads");
-    let out = std::env::temp_dir().join(format!("shipice_ship_level_ice_small_{}_{threads}", std::process::id()));
+    let out = std::env::temp_dir().join(format!("shipice_ship_level_ice_small_{}_{threads}_{tensile_failure}", std::process::id()));
     let summary = shipice::fe::run::run(&loaded, &out, false).expect("the run completes");
     let _ = std::fs::remove_dir_all(&out);
     summary
@@ -75,8 +80,9 @@ fn small_hull_in_level_ice_resists_boundedly_and_repeatably() {
     let surface = generate(&hull(), HullResolution { stations: 48, points_per_section: 16 }).unwrap();
     write_obj(&surface, &hull_file).unwrap();
 
-    let one = run(&hull_file, 1);
-    let two = run(&hull_file, 2);
+    let one = run(&hull_file, 1, "none");
+    let two = run(&hull_file, 2, "none");
+    let cracking = [1, 2].map(|threads| run(&hull_file, threads, "crack"));
     let _ = std::fs::remove_dir_all(&dir);
 
     let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));
@@ -122,5 +128,22 @@ fn small_hull_in_level_ice_resists_boundedly_and_repeatably() {
     assert!(rest.abs() < 1e-9 * mean, "the hull aft of the shoulder touched the ice: {rest} N");
     for key in ["ice_resistance_mean_N", "ice_resistance_std_N", "ice_resistance_max_N", "ice_resistance_bow_mean_N", "steps", "eroded_elements"] {
         assert_eq!(one[key], two[key], "{key} differs between 1 and 2 threads");
+    }
+
+    // With the smeared crack (`tensile_failure = "crack"`, sigma_f = 540 kPa, docs/fe-model.md)
+    // the sheet cracks, and a sheet that can crack resists less than one that cannot: positive,
+    // below the uncracked mean, and repeatable over threads.
+    let [crack_one, crack_two] = &cracking;
+    let crack_mean = get(crack_one, "ice_resistance_mean_N");
+    eprintln!(
+        "with cracks: mean {crack_mean:.4e} N, max {:.4e} N, cracked {}, eroded {}",
+        get(crack_one, "ice_resistance_max_N"),
+        crack_one["cracked_elements"],
+        crack_one["eroded_elements"]
+    );
+    assert!(get(crack_one, "cracked_elements") > 0.0, "no crack: {crack_one}");
+    assert!(crack_mean > 0.0 && crack_mean < mean, "mean with cracks {crack_mean:.3e} N vs {mean:.3e} N without");
+    for key in ["ice_resistance_mean_N", "ice_resistance_max_N", "steps", "eroded_elements", "cracked_elements"] {
+        assert_eq!(crack_one[key], crack_two[key], "{key} differs between 1 and 2 threads with cracks");
     }
 }

@@ -295,6 +295,7 @@ fn summary(
         "nodes": sim.x.len(),
         "elements": sim.elements.len(),
         "eroded_elements": sim.eroded_count,
+        "cracked_elements": sim.elements.iter().filter(|e| e.alive && e.mp.cracked()).count(),
         "self_contact_nodes_final": sim.self_contact_nodes,
         "dt_initial_s": sim.dt_initial,
         "dt_final_s": sim.dt,
