@@ -317,7 +317,12 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
     }
     let nx = divisions(length, es);
     let mut mesh = if channel == 0.0 {
-        block([0.0, -0.5 * width, z_bottom], [length, width, h], [nx, divisions(width, es), case.fe.layers])?
+        // An even count puts a node line on y = 0, the stem's plane, where the bow meets the ice
+        // first: with an odd one (105 across at 0.8 m) the stem met the ice face between two
+        // node lines 0.4 m off it, and test 301 at 0.2 m/s had its first force at 1.26 s, not
+        // at bow_gap / v = 0.25 s.
+        let ny = 2 * divisions(0.5 * width, es);
+        block([0.0, -0.5 * width, z_bottom], [length, width, h], [nx, ny, case.fe.layers])?
     } else {
         let n = [nx, divisions(side, es), case.fe.layers];
         let mut m = block([0.0, -0.5 * width, z_bottom], [length, side, h], n)?;
@@ -378,5 +383,18 @@ mod tests {
         assert!((x - 5.0).abs() < 1e-12, "{x}");
         assert!(foremost_x_in_band(&s, 3.0, 4.0, 0.0).is_none());
         assert_eq!(fore_shoulder_x(&s), 0.0);
+    }
+
+    /// A level sheet whose width is an odd number of elements (13 m at 1 m) still has a node
+    /// line on y = 0, the stem's plane, where the bow meets the ice first.
+    #[test]
+    fn level_sheet_has_a_node_line_on_the_stem_plane() {
+        let text = "mode = \"fe\"\n[fe]\nscenario = \"ship\"\nelement_size = 1.0\n[fe.sheet]\nlength = 6.0\nwidth = 13.0\n";
+        let loaded = crate::case::load_str(text, "sheet.toml", &[]).unwrap();
+        let setup = build(&loaded.case, None).unwrap();
+        let coords = &setup.model.mesh.coords;
+        assert!(coords.iter().any(|p| p[1].abs() < 1e-9), "no node on y = 0");
+        let across = coords.iter().map(|p| (p[1] * 1e6).round() as i64).collect::<std::collections::BTreeSet<_>>().len() - 1;
+        assert_eq!(across % 2, 0, "{across} divisions across");
     }
 }
