@@ -120,21 +120,29 @@ pub fn principal_tension(deviator: &Sym, pressure: f64) -> (f64, [f64; 3]) {
 }
 
 /// Unit eigenvector of the symmetric tensor `a` for its eigenvalue `lambda`: the largest cross
-/// product of two rows of a - lambda I (they span the plane normal to the eigenvector).
+/// product of two rows of a - lambda I (they span the plane normal to the eigenvector). Where
+/// `lambda` is a double eigenvalue (equibiaxial tension) the rows are parallel and any unit
+/// vector normal to them is one; where it is triple, any vector is (x).
 pub fn eigenvector(a: &Sym, lambda: f64) -> [f64; 3] {
     let rows = [[a[0] - lambda, a[3], a[5]], [a[3], a[1] - lambda, a[4]], [a[5], a[4], a[2] - lambda]];
     let cross = |u: [f64; 3], v: [f64; 3]| [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
     let norm2 = |u: [f64; 3]| u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    let best = [cross(rows[0], rows[1]), cross(rows[1], rows[2]), cross(rows[2], rows[0])]
-        .into_iter()
-        .max_by(|u, v| norm2(*u).total_cmp(&norm2(*v)))
-        .unwrap_or([1.0, 0.0, 0.0]);
-    let len = norm2(best).sqrt();
-    if len > 0.0 {
-        best.map(|c| c / len)
-    } else {
-        [1.0, 0.0, 0.0]
+    let unit = |u: [f64; 3]| u.map(|c| c / norm2(u).sqrt());
+    let largest = |vs: [[f64; 3]; 3]| vs.into_iter().max_by(|u, v| norm2(*u).total_cmp(&norm2(*v))).unwrap_or([0.0; 3]);
+    let best = largest([cross(rows[0], rows[1]), cross(rows[1], rows[2]), cross(rows[2], rows[0])]);
+    let row = largest(rows);
+    let scale = norm2(row);
+    if norm2(best) > 1e-20 * scale * scale {
+        return unit(best);
     }
+    if scale == 0.0 {
+        return [1.0, 0.0, 0.0];
+    }
+    // Double eigenvalue: normal to the row, across its smallest component's axis.
+    let k = (0..3).min_by(|&i, &j| row[i].abs().total_cmp(&row[j].abs())).unwrap_or(0);
+    let mut axis = [0.0; 3];
+    axis[k] = 1.0;
+    unit(cross(row, axis))
 }
 
 /// n . a . n, and the traction a n, of a symmetric tensor.
@@ -354,5 +362,20 @@ mod tests {
             assert!((got - expect).abs() < 1e-12, "{diag:?}: {got}");
         }
         assert_eq!(largest_eigenvalue(&[0.0; 6]), 0.0);
+    }
+
+    /// Eigenvectors: a distinct eigenvalue of the rotated tensor above gives its axis; a double
+    /// one (equibiaxial, diag(1, 1, -2)) a unit vector in its plane; a triple one a unit vector.
+    #[test]
+    fn eigenvectors_distinct_double_and_triple() {
+        let (c, s) = (0.6f64.cos(), 0.6f64.sin());
+        // R about z by 0.6 rad applied to diag(3, -1, -2): the eigenvector of 3 is (c, s, 0).
+        let t = [3.0 * c * c - s * s, 3.0 * s * s - c * c, -2.0, 4.0 * s * c, 0.0, 0.0];
+        let n = eigenvector(&t, 3.0);
+        assert!((n[0] * c + n[1] * s).abs() > 1.0 - 1e-12, "{n:?}");
+        let n = eigenvector(&[1.0, 1.0, -2.0, 0.0, 0.0, 0.0], 1.0);
+        assert!(n[2].abs() < 1e-12 && (n[0] * n[0] + n[1] * n[1] - 1.0).abs() < 1e-12, "{n:?}");
+        let n = eigenvector(&[0.0; 6], 0.0);
+        assert_eq!(n, [1.0, 0.0, 0.0]);
     }
 }
