@@ -431,8 +431,8 @@ fn physical_hourglass<M: Material>(
 /// two xi) / a_i. The stress added is E' eps_ii, E' = E / (1 - nu^2), the modulus the form bends
 /// with (the Poisson coupling of two bending directions and the twist shears are left out).
 fn corner_tension(mp: &MaterialPoint, q: &[Vec3; 4], frame: [Vec3; 3], a: [f64; 3], e_plate: f64, strength: f64) -> Option<Vec3> {
-    // Fibre stress per unit corner coordinate: bending[axis] = [(mode, other axis or 3 for the
-    // product of both others), ...] with amplitude E' 2 delta / a_axis = E' q / (4 a_axis).
+    // Fibre stress of a mode's axial component at a corner coordinate of 1:
+    // E' 2 delta / a_axis = E' q / (4 a_axis).
     let amplitude = |mode: usize, axis: usize| e_plate * q[mode][axis] / (4.0 * a[axis]);
     let pairs = [(1, 2), (0, 2), (0, 1)];
     let mut reach = [0.0; 3];
