@@ -58,8 +58,7 @@ impl Point {
         if failed || self.mp.cracked() {
             return failed;
         }
-        let (sigma_1, normal) = principal_tension(&self.mp.deviator, self.mp.pressure);
-        sigma_1 >= mat.tensile_strength() && mat.tensile_failure(&mut self.mp, normal)
+        principal_tension(&self.mp.deviator, self.mp.pressure, mat.tensile_strength()).is_some_and(|normal| mat.tensile_failure(&mut self.mp, normal))
     }
     /// Traction sigma n on the plane of normal n.
     fn traction(&self, n: [f64; 3]) -> [f64; 3] {

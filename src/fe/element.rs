@@ -197,10 +197,7 @@ pub fn step<M: Material>(
     // Tensile failure, sampled at the brick's extreme fibres where the physical hourglass form
     // carries its bending (`corner_tension`), else at its centre. It takes effect from the next
     // step (the forces of this one are those of the intact brick), as erosion does.
-    let tension = fibre_tension.or_else(|| {
-        let (sigma_1, normal) = principal_tension(&st.mp.deviator, st.mp.pressure);
-        (sigma_1 >= mat.tensile_strength()).then_some(normal)
-    });
+    let tension = fibre_tension.or_else(|| principal_tension(&st.mp.deviator, st.mp.pressure, mat.tensile_strength()));
     let Some(normal) = tension else {
         return (dt_element, Event::None);
     };
@@ -443,13 +440,14 @@ fn corner_tension(mp: &MaterialPoint, q: &[Vec3; 4], frame: [Vec3; 3], a: [f64; 
     for i in 0..3 {
         reach[i] += amplitude(3, i).abs();
     }
-    let (sigma_1, normal) = principal_tension(&mp.deviator, mp.pressure);
+    let centre_1 = largest_eigenvalue(&mp.deviator);
+    let sigma_1 = centre_1 - mp.pressure;
     // Cheap bound first: the corner eigenvalue exceeds the centre's by at most the largest reach.
     if sigma_1 + reach.iter().cloned().fold(0.0, f64::max) < strength {
         return None;
     }
     if sigma_1 >= strength {
-        return Some(normal);
+        return Some(eigenvector(&mp.deviator, centre_1));
     }
     // The centre stress in the local frame: sigma_ab = e_a . sigma . e_b.
     let sig = mp.deviator;

@@ -13,6 +13,8 @@
 //! (LS-DYNA *MAT_ADD_EROSION SIGP1), is a deviation from seed 002 (docs/fe-model.md). It either
 //! fails the element or opens a smeared crack normal to the principal direction (`Crack`).
 
+use crate::fe::hex8::{cross, dot};
+
 /// Symmetric tensor in Voigt order xx, yy, zz, xy, yz, zx (tensor shear components).
 pub type Sym = [f64; 6];
 
@@ -44,8 +46,9 @@ impl MaterialPoint {
             return;
         }
         let n = self.crack_normal;
-        let r = [n[0] + w[1] * n[2] - w[2] * n[1], n[1] + w[2] * n[0] - w[0] * n[2], n[2] + w[0] * n[1] - w[1] * n[0]];
-        let len = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+        let wn = cross(w, n);
+        let r = [n[0] + wn[0], n[1] + wn[1], n[2] + wn[2]];
+        let len = dot(r, r).sqrt();
         self.crack_normal = r.map(|c| c / len);
     }
 }
@@ -113,10 +116,11 @@ pub fn largest_eigenvalue(s: &Sym) -> f64 {
     2.0 * (j2 / 3.0).sqrt() * (c.acos() / 3.0).cos()
 }
 
-/// Largest principal stress sigma_1 = s_1 - p of a deviator and pressure, with its direction.
-pub fn principal_tension(deviator: &Sym, pressure: f64) -> (f64, [f64; 3]) {
+/// The direction of the largest principal stress sigma_1 = s_1 - p of a deviator and pressure
+/// where sigma_1 reaches `strength` (the eigenvector is only worked out then).
+pub fn principal_tension(deviator: &Sym, pressure: f64, strength: f64) -> Option<[f64; 3]> {
     let s1 = largest_eigenvalue(deviator);
-    (s1 - pressure, eigenvector(deviator, s1))
+    (s1 - pressure >= strength).then(|| eigenvector(deviator, s1))
 }
 
 /// Unit eigenvector of the symmetric tensor `a` for its eigenvalue `lambda`: the largest cross
@@ -125,8 +129,7 @@ pub fn principal_tension(deviator: &Sym, pressure: f64) -> (f64, [f64; 3]) {
 /// vector normal to them is one; where it is triple, any vector is (x).
 pub fn eigenvector(a: &Sym, lambda: f64) -> [f64; 3] {
     let rows = [[a[0] - lambda, a[3], a[5]], [a[3], a[1] - lambda, a[4]], [a[5], a[4], a[2] - lambda]];
-    let cross = |u: [f64; 3], v: [f64; 3]| [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
-    let norm2 = |u: [f64; 3]| u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    let norm2 = |u: [f64; 3]| dot(u, u);
     let unit = |u: [f64; 3]| u.map(|c| c / norm2(u).sqrt());
     let largest = |vs: [[f64; 3]; 3]| vs.into_iter().max_by(|u, v| norm2(*u).total_cmp(&norm2(*v))).unwrap_or([0.0; 3]);
     let best = largest([cross(rows[0], rows[1]), cross(rows[1], rows[2]), cross(rows[2], rows[0])]);
@@ -145,7 +148,7 @@ pub fn eigenvector(a: &Sym, lambda: f64) -> [f64; 3] {
     unit(cross(row, axis))
 }
 
-/// n . a . n, and the traction a n, of a symmetric tensor.
+/// The traction a n of a symmetric tensor on the plane of normal n.
 #[inline(always)]
 fn traction(a: &Sym, n: &[f64; 3]) -> [f64; 3] {
     [a[0] * n[0] + a[3] * n[1] + a[5] * n[2], a[3] * n[0] + a[1] * n[1] + a[4] * n[2], a[5] * n[0] + a[4] * n[1] + a[2] * n[2]]
@@ -306,11 +309,7 @@ impl ElasticPlasticFailure {
     /// 2. shear: the traction along the crack plane is limited to mu max(-sigma_nn, 0).
     fn crack_return(&self, mp: &mut MaterialPoint, friction: f64) {
         let n = mp.crack_normal;
-        let sigma_nn = |mp: &MaterialPoint| {
-            let t = traction(&mp.deviator, &n);
-            t[0] * n[0] + t[1] * n[1] + t[2] * n[2] - mp.pressure
-        };
-        let normal = sigma_nn(mp);
+        let normal = dot(traction(&mp.deviator, &n), n) - mp.pressure;
         if normal > 0.0 || mp.crack_strain > 0.0 {
             let d_open = (normal / (self.bulk + 4.0 / 3.0 * self.shear)).max(-mp.crack_strain);
             let dev_nn = [n[0] * n[0], n[1] * n[1], n[2] * n[2], n[0] * n[1], n[1] * n[2], n[2] * n[0]];
@@ -321,11 +320,11 @@ impl ElasticPlasticFailure {
             mp.crack_strain += d_open;
             mp.pressure += self.bulk * d_open;
         }
-        let normal = sigma_nn(mp);
         let t = traction(&mp.deviator, &n);
-        let tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
+        let tn = dot(t, n);
+        let normal = tn - mp.pressure;
         let shear: [f64; 3] = std::array::from_fn(|i| t[i] - tn * n[i]);
-        let magnitude = (shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]).sqrt();
+        let magnitude = dot(shear, shear).sqrt();
         let limit = friction * (-normal).max(0.0);
         if magnitude > limit {
             // Remove the excess traction d = tau (1 - limit/|tau|) along the plane: s -= n d + d n.
