@@ -24,8 +24,10 @@ def main() -> int:
     problems = []
     with h5py.File(d / "results.h5", "r") as f:
         coords, hexes = f["mesh/coordinates"], f["mesh/hexahedra"]
-        if coords.shape != (summary["nodes"], 3):
-            problems.append(f"mesh/coordinates shape {coords.shape}, summary says {summary['nodes']} nodes")
+        # Discrete cracks add nodes as the run goes (summary split_nodes); /mesh is the start.
+        initial_nodes = summary["nodes"] - summary.get("split_nodes", 0)
+        if coords.shape != (initial_nodes, 3):
+            problems.append(f"mesh/coordinates shape {coords.shape}, summary says {initial_nodes} nodes at the start")
         if hexes.shape != (summary["elements"], 8):
             problems.append(f"mesh/hexahedra shape {hexes.shape}")
         if hexes[()].max() >= coords.shape[0] or hexes[()].min() < 0:
@@ -46,8 +48,14 @@ def main() -> int:
         frames = sorted(f["frames"].keys())
         if len(frames) != summary["frames"]:
             problems.append(f"{len(frames)} frames in the file, summary says {summary['frames']}")
+        last = f[f"frames/{frames[-1]}"]
+        nodes = coords.shape
+        if "hexahedra" in last:
+            nodes = last["coordinates"].shape
+            if last["hexahedra"][()].max() >= nodes[0]:
+                problems.append("the last frame's connectivity refers to missing nodes")
         for name in ("displacement", "velocity"):
-            if f[f"frames/{frames[-1]}/{name}"].shape != coords.shape:
+            if last[name].shape != nodes:
                 problems.append(f"frame field {name} has the wrong shape")
     root = ET.parse(d / "results.xdmf").getroot()
     grids = [g for g in root.iter("Grid") if g.get("GridType") != "Collection"]

@@ -156,6 +156,15 @@ fn resume_of_the_plate_case_reproduces_results_h5() {
     resume_reproduces_the_run("plate", &[PLATE, "--set", "run.end_time=0.1"], "0.06");
 }
 
+/// With discrete cracks the mesh changes as it runs (faces open, nodes split: 246 faces and 495
+/// split nodes by the checkpoint at 0.06 s, 253 and 517 at 0.1 s): the checkpoint carries the
+/// connectivity and the split history, and the frames their own meshes.
+#[test]
+fn resume_of_the_plate_case_with_discrete_cracks_reproduces_results_h5() {
+    let args = [PLATE, "--set", "run.end_time=0.1", "--set", "fe.material.tensile_failure=separate"];
+    resume_reproduces_the_run("plate_separate", &args, "0.06");
+}
+
 #[test]
 fn resume_of_the_cone_case_with_contact_and_erosion_reproduces_results_h5() {
     let sets: Vec<String> = cone_sets().into_iter().flat_map(|s| ["--set".to_string(), s]).collect();

@@ -249,6 +249,7 @@ fn two_hex_results() -> Result<(Group, Vec<XdmfFrame>), IoError> {
             h5_group: group,
             node_fields,
             cell_fields: vec![("damage".into(), 1), ("principal_stress".into(), 3)],
+            nodes: None,
         });
     }
     Ok((root, frames))

@@ -22,7 +22,10 @@
 //! - the split is consistent: only the bow (forward of the fore shoulder) has touched the ice;
 //! - the run is repeatable: 1 and 2 threads give bit-identical summaries of the resistance;
 //! - with the smeared crack (`fe.material.tensile_failure = "crack"`) the sheet cracks and
-//!   resists less than without, repeatably over threads.
+//!   resists less than without, repeatably over threads;
+//! - with the discrete crack (`"separate"`, `fe::separation`) faces open and nodes split, the
+//!   sheet resists less than without, the energy balance holds within 1 % (the watchdog's limit
+//!   here is 10 %), and 1 and 2 threads give the same run.
 
 use shipice::case::load_str;
 use shipice::empirical::{lindqvist, LindqvistInput};
@@ -83,6 +86,7 @@ fn small_hull_in_level_ice_resists_boundedly_and_repeatably() {
     let one = run(&hull_file, 1, "none");
     let two = run(&hull_file, 2, "none");
     let cracking = [1, 2].map(|threads| run(&hull_file, threads, "crack"));
+    let separating = [1, 2].map(|threads| run(&hull_file, threads, "separate"));
     let _ = std::fs::remove_dir_all(&dir);
 
     let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));
@@ -145,5 +149,22 @@ fn small_hull_in_level_ice_resists_boundedly_and_repeatably() {
     assert!(crack_mean > 0.0 && crack_mean < mean, "mean with cracks {crack_mean:.3e} N vs {mean:.3e} N without");
     for key in ["ice_resistance_mean_N", "ice_resistance_max_N", "steps", "eroded_elements", "cracked_elements"] {
         assert_eq!(crack_one[key], crack_two[key], "{key} differs between 1 and 2 threads with cracks");
+    }
+
+    // With the discrete crack (`tensile_failure = "separate"`) the sheet breaks into pieces.
+    let [sep_one, sep_two] = &separating;
+    let sep_mean = get(sep_one, "ice_resistance_mean_N");
+    eprintln!(
+        "with discrete cracks: mean {sep_mean:.4e} N, max {:.4e} N, opened faces {}, split nodes {}, energy error {:.2e}",
+        get(sep_one, "ice_resistance_max_N"),
+        sep_one["opened_faces"],
+        sep_one["split_nodes"],
+        get(sep_one, "energy_error")
+    );
+    assert!(get(sep_one, "opened_faces") > 0.0 && get(sep_one, "split_nodes") > 0.0, "nothing opened: {sep_one}");
+    assert!(sep_mean > 0.0 && sep_mean < mean, "mean with discrete cracks {sep_mean:.3e} N vs {mean:.3e} N without");
+    assert!(get(sep_one, "energy_error") < 0.01, "energy error {}", sep_one["energy_error"]);
+    for key in ["ice_resistance_mean_N", "ice_resistance_max_N", "steps", "opened_faces", "split_nodes", "energy"] {
+        assert_eq!(sep_one[key], sep_two[key], "{key} differs between 1 and 2 threads with discrete cracks");
     }
 }

@@ -17,7 +17,7 @@
 //!     engineering shear) up to mu |sigma_nn| = 0.25 MPa, then held there;
 //! (d) the element fails when the crack strain reaches EPF = 0.35.
 
-use shipice::fe::material::{principal_tension, ElasticPlasticFailure, Material, MaterialPoint, Sym, TensileResponse};
+use shipice::fe::material::{principal_tension, ElasticPlasticFailure, Material, MaterialPoint, Sym, TensileOutcome, TensileResponse};
 
 const SIGMA_T: f64 = 0.3e6;
 const MU: f64 = 0.25;
@@ -58,7 +58,7 @@ impl Point {
         if failed || self.mp.cracked() {
             return failed;
         }
-        principal_tension(&self.mp.deviator, self.mp.pressure, mat.tensile_strength()).is_some_and(|normal| mat.tensile_failure(&mut self.mp, normal))
+        principal_tension(&self.mp.deviator, self.mp.pressure, mat.tensile_strength()).is_some_and(|normal| mat.tensile_failure(&mut self.mp, normal) == TensileOutcome::Fail)
     }
     /// Traction sigma n on the plane of normal n.
     fn traction(&self, n: [f64; 3]) -> [f64; 3] {

@@ -363,7 +363,9 @@ pub struct FeMaterial {
     /// largest principal stress reaches ice.flexural_strength (n-1)/n, n = fe.layers; "crack":
     /// at that stress a smeared crack opens instead (no tension across it, Coulomb friction
     /// fe.contact.self_friction along it; the element fails when the crack strain reaches
-    /// failure_strain).
+    /// failure_strain); "separate": at that stress the brick's face most nearly normal to the
+    /// principal direction separates from its neighbour and nodes split where the pieces meet
+    /// only across separated faces (a discrete crack, fe::separation).
     pub tensile_failure: TensileFailure,
 }
 
@@ -375,6 +377,7 @@ pub enum TensileFailure {
     None,
     FlexuralStrength,
     Crack,
+    Separate,
 }
 
 impl Default for FeMaterial {

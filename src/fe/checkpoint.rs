@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use crate::fe::contact::Revealed;
 use crate::fe::element::ElementState;
 use crate::fe::energy::Energies;
 use crate::fe::hex8::Vec3;
@@ -22,13 +23,14 @@ use crate::fe::recorder::RecorderState;
 use crate::fe::rigid::Mat3;
 use crate::fe::run::Schedule;
 use crate::fe::self_contact::SelfContact;
+use crate::fe::separation::Separation;
 use crate::fe::solver::{Simulation, Timing};
 use crate::io::IoError;
 
 /// File name of the checkpoint in the output directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 /// Layout of the payload; raise it whenever a saved struct changes.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 const MAGIC: &[u8; 8] = b"SHPCKPT\0";
 const SHIPICE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
@@ -108,8 +110,8 @@ pub struct SimState {
     /// trapezoidal work sums read.
     pub tangential: Vec<Vec<Vec3>>,
     /// Per body: the revealed penetration depth of each ice node and body vertex.
-    pub node_reference: Vec<Vec<Option<f64>>>,
-    pub vertex_reference: Vec<Vec<Option<f64>>>,
+    pub node_reference: Vec<Vec<Option<Revealed>>>,
+    pub vertex_reference: Vec<Vec<Option<Revealed>>>,
     pub f_contact: Vec<Vec3>,
     pub f_contact_old: Vec<Vec3>,
     pub in_contact: Vec<bool>,
@@ -119,6 +121,9 @@ pub struct SimState {
     pub work_on_ice: f64,
     pub work_contact_on_ice: f64,
     pub work_drivers: f64,
+    /// Opened faces and split nodes, and the connectivity once nodes have split.
+    pub separation: Separation,
+    pub hexes: Option<Vec<[u32; 8]>>,
 }
 
 impl Simulation {
@@ -170,12 +175,28 @@ impl Simulation {
             work_on_ice: self.work_on_ice,
             work_contact_on_ice: self.work_contact_on_ice,
             work_drivers: self.work_drivers,
+            separation: self.separation.clone(),
+            hexes: (!self.separation.parents.is_empty()).then(|| self.model.mesh.hexes.clone()),
         }
     }
 
     /// Puts a saved state into a simulation freshly built from the same case (rigid bodies
     /// added, self-contact enabled as the case says). Refuses a state of another shape.
     pub fn restore(&mut self, s: SimState) -> Result<(), CheckpointError> {
+        // Split nodes first: the case builds the unsplit mesh.
+        if let Some(hexes) = &s.hexes {
+            let nodes = self.x.len() + s.separation.parents.len();
+            if hexes.len() != self.elements.len() || hexes.iter().flatten().any(|&n| n as usize >= nodes) {
+                return Err(misfit(format!("the saved connectivity does not fit {} elements and {nodes} nodes", self.elements.len())));
+            }
+            if s.separation.parents.iter().enumerate().any(|(k, &p)| p as usize >= self.x.len() + k) {
+                return Err(misfit("a split node's parent comes after it".into()));
+            }
+            self.model.mesh.hexes = hexes.clone();
+            self.separation = Separation { parents: Vec::new(), ..s.separation.clone() };
+            self.add_split_nodes(&s.separation.parents);
+        }
+        self.separation = s.separation.clone();
         let (nodes, elements) = (self.x.len(), self.elements.len());
         let bodies = self.rigid_bodies.len();
         let sizes = [
@@ -358,7 +379,7 @@ mod tests {
     #[test]
     fn foreign_damaged_and_truncated_files_are_refused() {
         assert_eq!(decode(b"PK\x03\x04 a zip file").unwrap_err(), "not a shipice checkpoint");
-        assert!(decode(&header(FORMAT_VERSION + 1, SHIPICE_VERSION, b"")).unwrap_err().contains("checkpoint format 3"));
+        assert!(decode(&header(FORMAT_VERSION + 1, SHIPICE_VERSION, b"")).unwrap_err().contains(&format!("checkpoint format {}", FORMAT_VERSION + 1)));
         let other = decode(&header(FORMAT_VERSION, "0.0.1-old", b"")).unwrap_err();
         assert!(other.contains("written by shipice 0.0.1-old"), "{other}");
         let mut damaged = header(FORMAT_VERSION, SHIPICE_VERSION, b"payload");

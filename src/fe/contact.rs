@@ -27,6 +27,9 @@
 //! a reference depth d_ref = d_first - v_approach dt and pushes with k (d - d_ref)+; d_ref
 //! follows the depth down when the node moves out, and is dropped when contact ends (the idea
 //! of LS-DYNA's IGNORE = 1 for initial penetrations, applied to penetrations revealed later).
+//! Once nodes have split (`fe::separation`) a point already in contact may find itself behind
+//! another face, one a crack has just exposed or turned: then the depth's growth beyond the
+//! approach (the depth the motion can have made) is revealed too and joins the reference.
 
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
@@ -91,24 +94,39 @@ pub struct ContactInput<'a> {
     pub dt: f64,
     /// The initial time step, for the mass-based stiffness.
     pub dt_initial: f64,
+    /// Nodes have split (discrete cracks): depth jumps are revealed (module header).
+    pub revealing: bool,
 }
 
-/// The depth that pushes: `depth` less the revealed reference depth (module header). `reference`
-/// is the state of one node or vertex (`None`: not in contact in the previous step); `approach`
-/// the depth it can have made in this step (normal approach speed times dt).
-fn pushing_depth(reference: &mut Option<f64>, depth: f64, approach: f64) -> f64 {
-    let d_ref = match *reference {
-        None => (depth - approach).max(0.0),
-        Some(r) => r.min(depth),
+/// Revealed-penetration state of one node or vertex in contact (module header).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Revealed {
+    /// Reference depth d_ref that does not push, m.
+    pub reference: f64,
+    /// Depth in the last step, m.
+    pub depth: f64,
+}
+
+/// The depth that pushes: `depth` less the revealed reference depth (module header). `state`
+/// is that of one node or vertex (`None`: not in contact in the previous step); `approach`
+/// the depth it can have made in this step (normal approach speed times dt); `first` whether a
+/// first contact's excess depth is revealed; `jumps` (nodes have split) whether a jump of the
+/// depth beyond `approach` is revealed as well.
+pub(crate) fn pushing_depth(state: &mut Option<Revealed>, depth: f64, approach: f64, first: bool, jumps: bool) -> f64 {
+    let d_ref = match *state {
+        None if first => (depth - approach).max(0.0),
+        None => 0.0,
+        Some(s) if jumps => (s.reference + (depth - s.depth - approach).max(0.0)).min(depth),
+        Some(s) => s.reference.min(depth),
     };
-    *reference = Some(d_ref);
+    *state = Some(Revealed { reference: d_ref, depth });
     depth - d_ref
 }
 
 /// Contact forces on the candidate nodes of one interface. `tangential` holds the friction
 /// state (elastic tangential force) per node and `reference` the revealed depth (module header);
 /// both are updated. Returns one entry per input node.
-pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3], reference: &mut [Option<f64>]) -> Vec<NodeContact> {
+pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3], reference: &mut [Option<Revealed>]) -> Vec<NodeContact> {
     let (lo, hi) = body.world_aabb(c.search_depth);
     let inside_box = |p: &Vec3| (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d]);
     inp.nodes
@@ -148,7 +166,7 @@ pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tan
             Some((depth, normal, surface_point)) => {
                 // The node moves into the body at -(v_rel . n), n pointing out of the body.
                 let approach = (-dot(sub(inp.v[n], body.velocity_at(inp.x[n])), normal)).max(0.0) * inp.dt;
-                let pushing = pushing_depth(&mut reference[n], depth, approach);
+                let pushing = pushing_depth(&mut reference[n], depth, approach, true, inp.revealing);
                 NodeContact { depth, surface_point, ..node_force(c, body, inp, n, pushing, normal, &mut tangential[n]) }
             }
         })
@@ -198,7 +216,8 @@ pub struct VertexContact {
 /// Rigid vertices against the ice faces: sharp features of a body (a stem, a wedge tip) whose
 /// vertices enter the ice between ice nodes are pushed back out of the face they crossed, so
 /// they cannot cut through. Same penalty and depth as the node-to-surface pass, k = f m / dt0^2
-/// with m the face's mass at the projection; frictionless (the node pass carries friction).
+/// with m the face's mass at the projection; frictionless (the node pass carries friction). A
+/// vertex is behind a face only inside the face's brick (`self_contact::inside_brick`).
 /// Candidate faces come from a spatial hash, built for the step, of the ice faces within reach of
 /// the body vertices that lie inside the ice's bounding box.
 #[allow(clippy::too_many_arguments)]
@@ -206,12 +225,14 @@ pub fn rigid_vertices_on_faces(
     c: &RigidContact,
     body: &RigidBody,
     faces: &[crate::fe::mesh::Face],
+    hexes: &[[u32; 8]],
     x: &[Vec3],
     v: &[Vec3],
     mass: &[f64],
     dt: f64,
     dt_initial: f64,
-    reference: &mut [Option<f64>],
+    revealing: bool,
+    reference: &mut [Option<Revealed>],
 ) -> Vec<VertexContact> {
     let depth = c.search_depth;
     // Broad phase: the vertices inside the ice surface's bounding box.
@@ -268,9 +289,12 @@ pub fn rigid_vertices_on_faces(
         .filter_map(|&(i, w)| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
             for f in grid.near(w) {
-                let q = near[f as usize].nodes;
+                let face = &near[f as usize];
+                let q = face.nodes;
                 for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
-                    if let Some((d, wts, normal)) = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth, VERTEX_EDGE_TOLERANCE) {
+                    let hit = crate::fe::self_contact::behind_triangle(w, tri.map(|i| x[i as usize]), depth, VERTEX_EDGE_TOLERANCE)
+                        .filter(|_| crate::fe::self_contact::inside_brick(w, &hexes[face.elements[0] as usize], x));
+                    if let Some((d, wts, normal)) = hit {
                         if best.is_none_or(|b| d < b.0) {
                             best = Some((d, tri, wts, normal));
                         }
@@ -289,7 +313,7 @@ pub fn rigid_vertices_on_faces(
             let v_face = (0..3).fold([0.0; 3], |acc, k| add(acc, v[tri[k] as usize].map(|a| a * wts[k])));
             // The vertex moves into the ice at -(v_vertex - v_face) . n, n the face's outward normal.
             let approach = (-dot(sub(body.velocity_at(w), v_face), normal)).max(0.0) * dt;
-            let pushing = pushing_depth(&mut reference[i], d, approach);
+            let pushing = pushing_depth(&mut reference[i], d, approach, true, revealing);
             let k = match c.stiffness {
                 PenaltyStiffness::Mass(f) | PenaltyStiffness::Geometric(f) => f * m_face / (dt_initial * dt_initial),
             };
@@ -306,7 +330,11 @@ pub fn rigid_vertices_on_faces(
 
 #[cfg(test)]
 mod tests {
-    use super::pushing_depth;
+    use super::{pushing_depth, Revealed};
+
+    fn reference(r: Option<Revealed>) -> f64 {
+        r.unwrap().reference
+    }
 
     /// A penetration made in the step is pushed back whole; a deeper first penetration keeps
     /// its revealed part as the reference, which follows the depth down and is dropped with
@@ -314,13 +342,32 @@ mod tests {
     #[test]
     fn revealed_penetration_is_not_pushed_back() {
         let mut r = None;
-        assert_eq!(pushing_depth(&mut r, 1e-4, 2e-4), 1e-4);
-        assert_eq!(r, Some(0.0));
+        assert_eq!(pushing_depth(&mut r, 1e-4, 2e-4, true, false), 1e-4);
+        assert_eq!(reference(r), 0.0);
         let mut r = None;
-        assert!((pushing_depth(&mut r, 0.05, 1e-4) - 1e-4).abs() < 1e-15);
-        assert!((pushing_depth(&mut r, 0.0502, 1e-4) - 3e-4).abs() < 1e-12);
-        assert_eq!(pushing_depth(&mut r, 0.03, 0.0), 0.0);
-        assert_eq!(r, Some(0.03));
-        assert!((pushing_depth(&mut r, 0.031, 0.0) - 1e-3).abs() < 1e-12);
+        assert!((pushing_depth(&mut r, 0.05, 1e-4, true, false) - 1e-4).abs() < 1e-15);
+        assert!((pushing_depth(&mut r, 0.0502, 1e-4, true, false) - 3e-4).abs() < 1e-12);
+        assert_eq!(pushing_depth(&mut r, 0.03, 0.0, true, false), 0.0);
+        assert_eq!(reference(r), 0.03);
+        assert!((pushing_depth(&mut r, 0.031, 0.0, true, false) - 1e-3).abs() < 1e-12);
+        // Without the first-contact rule (the self-contact away from splits) all of it pushes.
+        let mut r = None;
+        assert_eq!(pushing_depth(&mut r, 0.05, 1e-4, false, false), 0.05);
+    }
+
+    /// In a step in which nodes split, a point in contact that finds itself behind a freshly
+    /// exposed face, deeper than its motion allows, has the jump revealed; outside such steps
+    /// the whole jump pushes.
+    #[test]
+    fn depth_jump_at_a_split_is_revealed() {
+        let mut r = None;
+        assert!((pushing_depth(&mut r, 2e-3, 1e-3, true, false) - 1e-3).abs() < 1e-15);
+        let mut jumped = r;
+        // Motion made 1e-4 of the jump to 0.12 m; the rest was revealed by the split.
+        assert!((pushing_depth(&mut jumped, 0.12, 1e-4, true, true) - 1.1e-3).abs() < 1e-12);
+        assert!((pushing_depth(&mut r, 0.12, 1e-4, true, false) - 0.119).abs() < 1e-12);
+        // Moving out, the depth shrinks without a jump: nothing is revealed.
+        let mut out = Some(Revealed { reference: 0.0, depth: 5e-3 });
+        assert!((pushing_depth(&mut out, 4e-3, 0.0, true, true) - 4e-3).abs() < 1e-15);
     }
 }

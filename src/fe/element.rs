@@ -5,7 +5,7 @@
 //! solver sums them at the nodes in a fixed order.
 
 use crate::fe::hex8::{self, Vec3, GAMMA};
-use crate::fe::material::{contract, eigenvector, largest_eigenvalue, principal_tension, Material, MaterialPoint, Sym};
+use crate::fe::material::{contract, eigenvector, largest_eigenvalue, principal_tension, Material, MaterialPoint, Sym, TensileOutcome};
 
 impl Default for KernelParams {
     /// LS-DYNA-like defaults: viscous FB hourglass Q_H = 0.1, bulk viscosity Q1 = 1.5,
@@ -93,6 +93,9 @@ pub enum Event {
     Failed,
     /// Non-positive volume: the mesh has inverted here.
     Inverted(f64),
+    /// The largest principal stress reached the tensile strength with this principal
+    /// direction and the material asks for a discrete crack (`fe::separation`).
+    Tension(Vec3),
 }
 
 /// Advances one live element by `dt` (velocities at t^{n+1/2}, coordinates at t^{n+1}) and
@@ -201,10 +204,15 @@ pub fn step<M: Material>(
     let Some(normal) = tension else {
         return (dt_element, Event::None);
     };
-    // The viscous form of a cracked brick keeps its last resultants here: they start from zero.
-    st.hourglass_force = [[0.0; 3]; 4];
-    if !mat.tensile_failure(&mut st.mp, normal) {
-        return (dt_element, Event::None);
+    match mat.tensile_failure(&mut st.mp, normal) {
+        TensileOutcome::Separate => return (dt_element, Event::Tension(normal)),
+        TensileOutcome::Crack => {
+            // The viscous form of a cracked brick keeps its last resultants here: they start
+            // from zero.
+            st.hourglass_force = [[0.0; 3]; 4];
+            return (dt_element, Event::None);
+        }
+        TensileOutcome::Fail => st.hourglass_force = [[0.0; 3]; 4],
     }
     if p.erode_failed {
         // Deleted before its forces act: nor does its hourglass work of this step count.

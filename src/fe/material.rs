@@ -65,9 +65,9 @@ pub trait Material: Sync + Send {
         f64::INFINITY
     }
     /// The element's largest principal stress has reached `tensile_strength` with principal
-    /// direction `normal`: fail (returns true) or open a crack (returns false).
-    fn tensile_failure(&self, _mp: &mut MaterialPoint, _normal: [f64; 3]) -> bool {
-        false
+    /// direction `normal`: what happens to it.
+    fn tensile_failure(&self, _mp: &mut MaterialPoint, _normal: [f64; 3]) -> TensileOutcome {
+        TensileOutcome::Separate
     }
     /// Modulus of the dilatational wave, K + 4G/3 (K alone once the material has failed).
     fn wave_modulus(&self, mp: &MaterialPoint) -> f64 {
@@ -228,6 +228,20 @@ pub enum TensileResponse {
     /// by Coulomb friction `friction` |sigma_nn| (zero while open). The element fails once the
     /// crack opening strain reaches the failure strain EPF.
     Crack { friction: f64 },
+    /// The material point is left as it is; the brick's face most nearly normal to the
+    /// principal direction separates from its neighbour (a discrete crack, `fe::separation`).
+    Separate,
+}
+
+/// What a tensile failure does to the element (`Material::tensile_failure`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TensileOutcome {
+    /// The element has failed (and erodes with REM = 0).
+    Fail,
+    /// A smeared crack has opened in it.
+    Crack,
+    /// The solver opens a discrete crack at one of its faces.
+    Separate,
 }
 
 impl ElasticPlasticFailure {
@@ -280,17 +294,18 @@ impl Material for ElasticPlasticFailure {
     fn tensile_strength(&self) -> f64 {
         self.tensile_strength
     }
-    fn tensile_failure(&self, mp: &mut MaterialPoint, normal: [f64; 3]) -> bool {
+    fn tensile_failure(&self, mp: &mut MaterialPoint, normal: [f64; 3]) -> TensileOutcome {
         match self.tensile_response {
             TensileResponse::Fail => {
                 fail(mp, mp.pressure);
-                true
+                TensileOutcome::Fail
             }
             TensileResponse::Crack { friction } => {
                 mp.crack_normal = normal;
                 self.crack_return(mp, friction);
-                false
+                TensileOutcome::Crack
             }
+            TensileResponse::Separate => TensileOutcome::Separate,
         }
     }
     fn bulk_modulus(&self) -> f64 {

@@ -15,3 +15,4 @@ pub mod rigid;
 pub mod run;
 pub mod scenario;
 pub mod self_contact;
+pub mod separation;

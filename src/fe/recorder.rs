@@ -18,6 +18,8 @@ pub struct Recorder {
     rows: Vec<f64>,
     root: Group,
     frames: Vec<XdmfFrame>,
+    /// Nodes of the initial mesh (/mesh): frames after a node split carry their own mesh.
+    initial_nodes: usize,
     dir: PathBuf,
 }
 
@@ -29,7 +31,7 @@ impl Recorder {
         let mut columns: Vec<String> = [
             "time", "dt", "kinetic_energy", "internal_energy", "hourglass_energy", "eroded_energy",
             "contact_energy", "external_work", "energy_error", "eroded_elements", "cracked_elements",
-            "cracked_hourglass_energy",
+            "cracked_hourglass_energy", "opened_faces", "split_nodes",
         ]
         .map(String::from)
         .to_vec();
@@ -62,7 +64,7 @@ impl Recorder {
         let g = root.group_mut("mesh");
         g.put("coordinates", Dataset::f64(&[mesh.n_nodes(), 3], coords)?);
         g.put("hexahedra", Dataset::i64(&[mesh.n_elements(), 8], hexes)?);
-        Ok(Recorder { columns, rows: Vec::new(), root, frames: Vec::new(), dir: dir.to_path_buf() })
+        Ok(Recorder { columns, rows: Vec::new(), root, frames: Vec::new(), initial_nodes: mesh.n_nodes(), dir: dir.to_path_buf() })
     }
 
     pub fn record_history(&mut self, sim: &Simulation) {
@@ -84,6 +86,8 @@ impl Recorder {
         let cracked = sim.elements.iter().filter(|e| e.alive && e.mp.cracked());
         let (count, energy) = cracked.fold((0.0, 0.0), |(n, w), e| (n + 1.0, w + e.hourglass_energy));
         self.rows.extend_from_slice(&[count, energy]);
+        let sep = &sim.separation;
+        self.rows.extend_from_slice(&[sep.opened.len() as f64, sep.parents.len() as f64]);
         for r in &sim.reactions {
             self.rows.extend_from_slice(r);
         }
@@ -121,11 +125,17 @@ impl Recorder {
         g.put("von_mises", Dataset::f64(&[n_el], els.iter().map(|e| von_mises(&e.mp.deviator)).collect())?);
         g.put("cracked", Dataset::f64(&[n_el], els.iter().map(|e| if e.mp.cracked() { 1.0 } else { 0.0 }).collect())?);
         g.put("crack_strain", Dataset::f64(&[n_el], els.iter().map(|e| e.mp.crack_strain).collect())?);
+        let split = n_nodes != self.initial_nodes;
+        if split {
+            let hexes = sim.model.mesh.hexes.iter().flatten().map(|&n| n as i64).collect();
+            g.put("hexahedra", Dataset::i64(&[n_el, 8], hexes)?);
+        }
         self.frames.push(XdmfFrame {
             time: sim.time,
             h5_group: name,
             node_fields: NODE_FIELDS.iter().map(|(n, c)| (n.to_string(), *c)).collect(),
             cell_fields: CELL_FIELDS.iter().map(|(n, c)| (n.to_string(), *c)).collect(),
+            nodes: split.then_some(n_nodes),
         });
         Ok(())
     }
@@ -142,7 +152,7 @@ impl Recorder {
         io::write_xdmf(
             &self.dir.join("results.xdmf"),
             "results.h5",
-            mesh.n_nodes(),
+            self.initial_nodes,
             mesh.n_elements(),
             "mesh/coordinates",
             "mesh/hexahedra",
@@ -156,13 +166,19 @@ impl Recorder {
 
     /// The buffers a checkpoint saves, so that a resumed run writes the same results.h5.
     pub fn snapshot(&self) -> RecorderState {
-        RecorderState { columns: self.columns.clone(), rows: self.rows.clone(), root: self.root.clone(), frames: self.frames.clone() }
+        RecorderState {
+            columns: self.columns.clone(),
+            rows: self.rows.clone(),
+            root: self.root.clone(),
+            frames: self.frames.clone(),
+            initial_nodes: self.initial_nodes,
+        }
     }
 
     /// A recorder holding a saved state, writing into `dir`.
     pub fn restore(state: RecorderState, dir: &Path) -> Recorder {
-        let RecorderState { columns, rows, root, frames } = state;
-        Recorder { columns, rows, root, frames, dir: dir.to_path_buf() }
+        let RecorderState { columns, rows, root, frames, initial_nodes } = state;
+        Recorder { columns, rows, root, frames, initial_nodes, dir: dir.to_path_buf() }
     }
 }
 
@@ -173,4 +189,5 @@ pub struct RecorderState {
     rows: Vec<f64>,
     root: Group,
     frames: Vec<XdmfFrame>,
+    initial_nodes: usize,
 }

@@ -296,6 +296,8 @@ fn summary(
         "elements": sim.elements.len(),
         "eroded_elements": sim.eroded_count,
         "cracked_elements": sim.elements.iter().filter(|e| e.alive && e.mp.cracked()).count(),
+        "opened_faces": sim.separation.opened.len(),
+        "split_nodes": sim.separation.parents.len(),
         "self_contact_nodes_final": sim.self_contact_nodes,
         "dt_initial_s": sim.dt_initial,
         "dt_final_s": sim.dt,

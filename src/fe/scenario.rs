@@ -45,6 +45,7 @@ pub fn material(case: &Case) -> MaterialModel {
             tensile_strength: tensile_strength(case),
             tensile_response: match m.tensile_failure {
                 TensileFailure::Crack => TensileResponse::Crack { friction: case.fe.contact.self_friction },
+                TensileFailure::Separate => TensileResponse::Separate,
                 TensileFailure::None | TensileFailure::FlexuralStrength => TensileResponse::Fail,
             },
         }),
@@ -60,8 +61,8 @@ pub fn material(case: &Case) -> MaterialModel {
 pub fn tensile_strength(case: &Case) -> f64 {
     match case.fe.material.tensile_failure {
         TensileFailure::None => f64::INFINITY,
-        TensileFailure::FlexuralStrength | TensileFailure::Crack if case.fe.hourglass.form == CaseHourglass::Physical => case.ice.flexural_strength,
-        TensileFailure::FlexuralStrength | TensileFailure::Crack => {
+        TensileFailure::FlexuralStrength | TensileFailure::Crack | TensileFailure::Separate if case.fe.hourglass.form == CaseHourglass::Physical => case.ice.flexural_strength,
+        TensileFailure::FlexuralStrength | TensileFailure::Crack | TensileFailure::Separate => {
             let n = case.fe.layers.max(2) as f64;
             case.ice.flexural_strength * (n - 1.0) / n
         }

@@ -9,7 +9,13 @@
 //! Narrow phase: each quad face is split into two triangles; a node penetrates a face when its
 //! projection falls inside a triangle and it lies behind it by less than `depth` (a fraction of
 //! the smallest element length, so that a node is never taken to penetrate the far side of the
-//! ice it sits on). Faces of elements that contain the node are excluded. Among the penetrated
+//! ice it sits on). Faces of elements that contain the node are excluded. Faces that hold a
+//! copy of the node split off by a discrete crack (`separation`) push nothing (the crack's own
+//! closure springs hold its two sides) but still count when the face the node came through is
+//! chosen, so that a node beside its crack is not taken to have come through a face behind it.
+//! A node counts as behind a face only if it is also inside the face's brick (a node beside a
+//! brick, past one of its other faces, can lie behind a face's plane within the depth).
+//! Among the penetrated
 //! faces the shallowest is the one the node came through.
 //! Force: penalty f_n = k d along the face normal on the node, k = f m*/dt0^2 with
 //! m* = m_node m_face/(m_node + m_face) (mass-based, as for the rigid contact), and the reaction
@@ -26,6 +32,7 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use rayon::prelude::*;
 
+use crate::fe::contact::{pushing_depth, Revealed};
 use crate::fe::hex8::{add, cross, dot, sub, Vec3};
 use crate::fe::mesh::Face;
 
@@ -34,6 +41,9 @@ use crate::fe::mesh::Face;
 /// beside a face's edge and feed penalty energy in (measured: 1e-3 turns the -4.4 % contact
 /// energy of tests/ice_ice_self_contact.rs into -37 %).
 const NODE_EDGE_TOLERANCE: f64 = 1e-9;
+
+/// Flag on a candidate face that holds a copy of the node (module header).
+const SIBLING: u32 = 1 << 31;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SelfContactParams {
@@ -60,6 +70,10 @@ pub struct SelfContact {
     candidates: Vec<(u32, Vec<u32>)>,
     built_at: Vec<Vec3>,
     valid: bool,
+    /// Per node: the call at which it was last in contact and its revealed-penetration state
+    /// then (`contact` module header; grows with the node count).
+    revealed: Vec<(u64, Option<Revealed>)>,
+    calls: u64,
 }
 
 impl SelfContact {
@@ -75,47 +89,69 @@ impl SelfContact {
         nodes: &[u32],
         faces: &[Face],
         hexes: &[[u32; 8]],
+        family: &[u32],
         x: &[Vec3],
         v: &[Vec3],
         mass: &[f64],
         dt: f64,
         dt_initial: f64,
+        revealing: bool,
     ) -> Vec<Penetration> {
         if !self.valid || self.moved_too_far(x, p.margin) {
-            self.rebuild(p, nodes, faces, hexes, x);
+            self.rebuild(p, nodes, faces, hexes, family, x);
         }
         let candidates = &self.candidates;
-        let found: Vec<Option<Penetration>> = candidates
+        let found: Vec<Option<(usize, f64, [u32; 3], [f64; 3], Vec3)>> = candidates
             .par_iter()
             .map(|(n, list)| {
                 let n = *n as usize;
-                let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
-                for &f in list {
-                    let face = &faces[f as usize].nodes;
-                    for tri in [[face[0], face[1], face[2]], [face[0], face[2], face[3]]] {
-                        if let Some((depth, w, normal)) = behind_triangle(x[n], tri.map(|i| x[i as usize]), p.depth, NODE_EDGE_TOLERANCE) {
+                let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3, bool)> = None;
+                for &entry in list {
+                    let sibling = entry & SIBLING != 0;
+                    let face = &faces[(entry & !SIBLING) as usize];
+                    let q = face.nodes;
+                    for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
+                        let hit = behind_triangle(x[n], tri.map(|i| x[i as usize]), p.depth, NODE_EDGE_TOLERANCE)
+                            .filter(|_| inside_brick(x[n], &hexes[face.elements[0] as usize], x));
+                        if let Some((depth, w, normal)) = hit {
                             if best.is_none_or(|b| depth < b.0) {
-                                best = Some((depth, tri, w, normal));
+                                best = Some((depth, tri, w, normal, sibling));
                             }
                         }
                     }
                 }
-                best.map(|(depth, tri, w, normal)| {
-                    let m_face: f64 = (0..3).map(|k| w[k] * mass[tri[k] as usize]).sum();
-                    let m_star = mass[n] * m_face / (mass[n] + m_face);
-                    let k = p.penalty_factor * m_star / (dt_initial * dt_initial);
-                    let fn_mag = k * depth;
-                    let v_face = (0..3).fold([0.0; 3], |acc, i| add(acc, v[tri[i] as usize].map(|a| a * w[i])));
-                    let v_rel = sub(v[n], v_face);
-                    let v_t = sub(v_rel, normal.map(|a| a * dot(v_rel, normal)));
-                    let slip = dot(v_t, v_t).sqrt();
-                    let ft = if slip > 0.0 { (p.friction * fn_mag).min(k * slip * dt) / slip } else { 0.0 };
-                    let force = add(normal.map(|a| a * fn_mag), v_t.map(|a| -a * ft));
-                    Penetration { node: n as u32, face_nodes: tri, weights: w, force }
-                })
+                best.filter(|b| !b.4).map(|(depth, tri, w, normal, _)| (n, depth, tri, w, normal))
             })
             .collect();
-        found.into_iter().flatten().collect()
+        // Revealed penetrations (`contact` module header) once nodes have split (`revealing`): a
+        // node found deep behind a face, one the cracks have exposed or turned, pushes with what
+        // its motion makes. Without splits every reference stays 0 and the whole depth pushes.
+        self.calls += 1;
+        if self.revealed.len() < x.len() {
+            self.revealed.resize(x.len(), (0, None));
+        }
+        let calls = self.calls;
+        found
+            .into_iter()
+            .flatten()
+            .map(|(n, depth, tri, w, normal)| {
+                let m_face: f64 = (0..3).map(|k| w[k] * mass[tri[k] as usize]).sum();
+                let m_star = mass[n] * m_face / (mass[n] + m_face);
+                let k = p.penalty_factor * m_star / (dt_initial * dt_initial);
+                let v_face = (0..3).fold([0.0; 3], |acc, i| add(acc, v[tri[i] as usize].map(|a| a * w[i])));
+                let v_rel = sub(v[n], v_face);
+                let (last, state) = self.revealed[n];
+                let mut state = if last + 1 == calls { state } else { None };
+                let approach = (-dot(v_rel, normal)).max(0.0) * dt;
+                let fn_mag = k * pushing_depth(&mut state, depth, approach, revealing, revealing);
+                self.revealed[n] = (calls, state);
+                let v_t = sub(v_rel, normal.map(|a| a * dot(v_rel, normal)));
+                let slip = dot(v_t, v_t).sqrt();
+                let ft = if slip > 0.0 { (p.friction * fn_mag).min(k * slip * dt) / slip } else { 0.0 };
+                let force = add(normal.map(|a| a * fn_mag), v_t.map(|a| -a * ft));
+                Penetration { node: n as u32, face_nodes: tri, weights: w, force }
+            })
+            .collect()
     }
 
     fn moved_too_far(&self, x: &[Vec3], margin: f64) -> bool {
@@ -126,14 +162,16 @@ impl SelfContact {
         })
     }
 
-    fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], x: &[Vec3]) {
+    fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], family: &[u32], x: &[Vec3]) {
         let grid = FaceGrid::new(faces, x, p.depth + p.margin, nodes.len());
         self.candidates = nodes
             .par_iter()
             .filter_map(|&n| {
+                let own = family[n as usize];
                 let list: Vec<u32> = grid
                     .near(x[n as usize])
                     .filter(|&f| !hexes[faces[f as usize].elements[0] as usize].contains(&n))
+                    .map(|f| if faces[f as usize].nodes.iter().any(|&m| family[m as usize] == own) { f | SIBLING } else { f })
                     .collect();
                 (!list.is_empty()).then_some((n, list))
             })
@@ -242,6 +280,18 @@ fn face_span(f: &Face, x: &[Vec3]) -> f64 {
 /// If q lies behind triangle t (outward normal by the node order) by less than `depth` with
 /// its projection inside t, up to `edge_tolerance` in barycentric coordinates: (penetration
 /// depth, barycentric weights, unit outward normal).
+/// Whether `q` lies inside the brick `hex` (behind the planes of its six faces, each through its
+/// centre with the normal of its diagonals): a node behind a face's plane within the search
+/// depth but beside the brick (past one of its other faces) has not come through that face.
+pub(crate) fn inside_brick(q: Vec3, hex: &[u32; 8], x: &[Vec3]) -> bool {
+    crate::fe::mesh::HEX_FACES.iter().all(|f| {
+        let p = f.map(|k| x[hex[k] as usize]);
+        let n = cross(sub(p[2], p[0]), sub(p[3], p[1]));
+        let centre = [0, 1, 2].map(|d| 0.25 * (p[0][d] + p[1][d] + p[2][d] + p[3][d]));
+        dot(sub(q, centre), n) <= 0.0
+    })
+}
+
 pub(crate) fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64, edge_tolerance: f64) -> Option<(f64, [f64; 3], Vec3)> {
     let (e1, e2) = (sub(t[1], t[0]), sub(t[2], t[0]));
     let n = cross(e1, e2);

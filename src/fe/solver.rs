@@ -11,7 +11,7 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
-use crate::fe::contact::{self, ContactInput, RigidContact};
+use crate::fe::contact::{self, ContactInput, Revealed, RigidContact};
 use crate::fe::element::{self, ElementState, Event};
 use crate::fe::energy::Energies;
 use crate::fe::hex8::{self, Vec3};
@@ -20,6 +20,7 @@ use crate::fe::mesh::{Face, Incidence, NO_ELEMENT};
 use crate::fe::model::{MaterialModel, Model};
 use crate::fe::rigid::RigidBody;
 use crate::fe::self_contact::{SelfContact, SelfContactParams};
+use crate::fe::separation::{self, Separation};
 
 /// Why a run stopped early.
 #[derive(Debug, Clone, PartialEq)]
@@ -121,8 +122,11 @@ pub struct Simulation {
     pub(crate) tangential: Vec<Vec<Vec3>>,
     /// Per body: revealed penetration depth of each ice node and of each body vertex
     /// (`contact` module header; `None` = not in contact in the previous step).
-    pub(crate) node_reference: Vec<Vec<Option<f64>>>,
-    pub(crate) vertex_reference: Vec<Vec<Option<f64>>>,
+    pub(crate) node_reference: Vec<Vec<Option<Revealed>>>,
+    pub(crate) vertex_reference: Vec<Vec<Option<Revealed>>>,
+    /// Per node, the node it was split from at first (itself if it never split): copies of one
+    /// node are one family.
+    pub(crate) family: Vec<u32>,
     pub(crate) f_contact: Vec<Vec3>,
     pub(crate) f_contact_old: Vec<Vec3>,
     pub(crate) in_contact: Vec<bool>,
@@ -139,6 +143,10 @@ pub struct Simulation {
     element_force: Vec<[Vec3; 8]>,
     element_buoyancy: Vec<f64>,
     pub(crate) element_event: Vec<u8>,
+    /// Principal direction of the elements whose tension asks for a discrete crack this step.
+    tension_normal: Vec<Vec3>,
+    /// Opened faces and split nodes (`fe.material.tensile_failure = "separate"`).
+    pub separation: Separation,
     pub(crate) f_ext: Vec<Vec3>,
     pub(crate) f_ext_old: Vec<Vec3>,
     f_int: Vec<Vec3>,
@@ -153,6 +161,7 @@ const FREE: u32 = u32::MAX;
 const NODE_CHUNK: usize = 4096;
 const EVENT_NONE: u8 = 0;
 const EVENT_FAILED: u8 = 1;
+const EVENT_TENSION: u8 = 2;
 
 impl Simulation {
     /// Sets up the state at t = 0; `threads = 0` uses all cores.
@@ -161,17 +170,13 @@ impl Simulation {
         let mesh = &model.mesh;
         let n_nodes = mesh.n_nodes();
         let x = mesh.coords.clone();
-        let mut mass = vec![0.0; n_nodes];
         let elements: Vec<ElementState> = (0..mesh.n_elements())
             .map(|e| {
                 let (_, vol) = hex8::volume_gradient(&mesh.element_coords(e));
-                let st = ElementState::new(vol, model.density);
-                for &n in &mesh.hexes[e] {
-                    mass[n as usize] += 0.125 * st.mass;
-                }
-                st
+                ElementState::new(vol, model.density)
             })
             .collect();
+        let (mass, node_volume) = lumped_mass_and_volume(&mesh.hexes, &elements, n_nodes);
         let mut prescribed = vec![[FREE; 3]; n_nodes];
         for (b, bc) in model.velocity_bcs.iter().enumerate() {
             for &n in &bc.nodes {
@@ -183,14 +188,7 @@ impl Simulation {
             }
         }
         let faces = mesh.faces();
-        let mut element_faces = vec![[u32::MAX; 6]; mesh.n_elements()];
-        let mut filled = vec![0usize; mesh.n_elements()];
-        for (f, face) in faces.iter().enumerate() {
-            for &e in face.elements.iter().filter(|&&e| e != NO_ELEMENT) {
-                element_faces[e as usize][filled[e as usize]] = f as u32;
-                filled[e as usize] += 1;
-            }
-        }
+        let element_faces = faces_of_elements(&faces, mesh.n_elements());
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
@@ -222,10 +220,11 @@ impl Simulation {
             contact_nodes: Vec::new(),
             surface_nodes: Vec::new(),
             node_area: vec![0.0; n_nodes],
-            node_volume: vec![0.0; n_nodes],
+            node_volume,
             tangential: Vec::new(),
             node_reference: Vec::new(),
             vertex_reference: Vec::new(),
+            family: (0..n_nodes as u32).collect(),
             f_contact: vec![[0.0; 3]; n_nodes],
             f_contact_old: vec![[0.0; 3]; n_nodes],
             in_contact: vec![false; n_nodes],
@@ -238,6 +237,8 @@ impl Simulation {
             element_force: vec![[[0.0; 3]; 8]; n_elements],
             element_buoyancy: vec![0.0; n_elements],
             element_event: vec![EVENT_NONE; n_elements],
+            tension_normal: vec![[0.0; 3]; n_elements],
+            separation: Separation::default(),
             f_ext: vec![[0.0; 3]; n_nodes],
             f_ext_old: vec![[0.0; 3]; n_nodes],
             f_int: vec![[0.0; 3]; n_nodes],
@@ -247,11 +248,6 @@ impl Simulation {
             model,
         };
         sim.apply_velocity_bcs(0.0);
-        for (e, st) in sim.elements.iter().enumerate() {
-            for &n in &sim.model.mesh.hexes[e] {
-                sim.node_volume[n as usize] += 0.125 * st.volume0;
-            }
-        }
         sim.rebuild_exterior();
         // Forces at t = 0 (zero increments), the first acceleration and the first step.
         let (dt_min, _) = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
@@ -274,6 +270,12 @@ impl Simulation {
         self.tangential.push(vec![[0.0; 3]; self.x.len()]);
         self.node_reference.push(vec![None; self.x.len()]);
         self.vertex_reference.push(vec![None; body_vertices]);
+    }
+
+    /// Whether nodes have split (discrete cracks): the contacts then reveal depth jumps
+    /// (`contact` module header).
+    fn split_any(&self) -> bool {
+        !self.separation.parents.is_empty()
     }
 
     /// Whether any contact (rigid bodies or ice-ice) is active.
@@ -394,6 +396,9 @@ impl Simulation {
         if failed > 0 {
             self.erode_failed();
         }
+        if pass.tension > 0 {
+            self.separate();
+        }
         if self.elements.iter().all(|e| !e.alive) {
             return Err(SolverError::NoLiveElements { time: self.time + dt });
         }
@@ -478,6 +483,7 @@ impl Simulation {
         if dt <= 0.0 {
             return;
         }
+        let revealing = self.split_any();
         for (c, contact) in self.contacts.iter().enumerate() {
             let body = &self.rigid_bodies[c];
             let inp = ContactInput {
@@ -490,6 +496,7 @@ impl Simulation {
                 bulk_modulus: self.model.material.as_dyn().bulk_modulus(),
                 dt,
                 dt_initial: self.dt_initial,
+                revealing,
             };
             let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c]));
             let (mut force, mut moment, mut bow, mut count) = ([0.0; 3], [0.0; 3], [0.0; 3], 0);
@@ -509,7 +516,7 @@ impl Simulation {
             }
             // Rigid vertices that entered the ice between its nodes.
             let vertex_hits = self.pool.install(|| {
-                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.x, &self.v, &self.mass, dt, self.dt_initial, &mut self.vertex_reference[c])
+                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.dt_initial, revealing, &mut self.vertex_reference[c])
             });
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
@@ -550,9 +557,11 @@ impl Simulation {
     /// Self-contact forces: node and face nodes get equal and opposite forces; they count as
     /// contact forces on the ice (the contact energy is their negative work).
     fn ice_ice_contact(&mut self, dt: f64) {
+        let revealing = self.split_any();
         let Some((params, sc)) = self.self_contact.as_mut() else { return };
         let (nodes, faces, hexes) = (&self.surface_nodes, &self.exterior, &self.model.mesh.hexes);
-        let pens = self.pool.install(|| sc.penetrations(params, nodes, faces, hexes, &self.x, &self.v, &self.mass, dt, self.dt_initial));
+        let family = &self.family;
+        let pens = self.pool.install(|| sc.penetrations(params, nodes, faces, hexes, family, &self.x, &self.v, &self.mass, dt, self.dt_initial, revealing));
         self.self_contact_nodes = pens.len();
         for p in pens {
             let n = p.node as usize;
@@ -562,6 +571,15 @@ impl Simulation {
                 let share = p.force.map(|a| -a * p.weights[k]);
                 self.f_contact[m as usize] = hex8::add(self.f_contact[m as usize], share);
                 self.f_ext[m as usize] = hex8::add(self.f_ext[m as usize], share);
+            }
+        }
+        let elements = &self.elements;
+        let alive = |e: u32| elements[e as usize].alive;
+        let closures = separation::closure_forces(&mut self.separation, hexes, alive, &self.x, &self.v, &self.mass, params, dt, self.dt_initial);
+        for c in closures {
+            for (n, f) in [(c.b as usize, c.force), (c.a as usize, c.force.map(|q| -q))] {
+                self.f_contact[n] = hex8::add(self.f_contact[n], f);
+                self.f_ext[n] = hex8::add(self.f_ext[n], f);
             }
         }
     }
@@ -574,7 +592,7 @@ impl Simulation {
         let elements = &mut self.elements;
         let forces = &mut self.element_force;
         let buoyancy = &mut self.element_buoyancy;
-        let events = &mut self.element_event;
+        let events = (&mut self.element_event[..], &mut self.tension_normal[..]);
         let material = self.model.material;
         self.pool.install(|| match material {
             MaterialModel::Elastic(m) => element_loop(&m, &kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events),
@@ -600,6 +618,117 @@ impl Simulation {
         if any {
             self.rebuild_exterior();
         }
+    }
+
+    /// Opens the faces that this step's tensions ask for and splits the nodes the opened
+    /// faces separate (`separation` module header). Runs after the element pass and before
+    /// the nodal sums, so this step's element forces already go to the split nodes.
+    fn separate(&mut self) {
+        let mut opened_now = Vec::new();
+        for e in 0..self.elements.len() {
+            if self.element_event[e] != EVENT_TENSION {
+                continue;
+            }
+            self.element_event[e] = EVENT_NONE;
+            if !self.elements[e].alive {
+                continue;
+            }
+            let elements = &self.elements;
+            let alive = |b: u32| elements[b as usize].alive;
+            let stress_across = |b: u32, n: Vec3| normal_stress(&elements[b as usize].mp, n);
+            let pair = separation::face_to_open(e as u32, self.tension_normal[e], &self.element_faces[e], &self.faces, &self.x, alive, stress_across, &self.separation);
+            if let Some(pair) = pair {
+                self.separation.opened.insert(pair);
+                self.separation.faces.extend(separation::OpenedFace::between(pair.0, pair.1, &self.model.mesh.hexes));
+                opened_now.push(pair);
+            }
+        }
+        if opened_now.is_empty() {
+            return;
+        }
+        let hexes = &self.model.mesh.hexes;
+        let mut candidates: Vec<u32> = opened_now
+            .iter()
+            .flat_map(|&(a, b)| hexes[a as usize].into_iter().filter(move |n| hexes[b as usize].contains(n)))
+            .collect();
+        candidates.sort_unstable();
+        candidates.dedup();
+        let inc = &self.incidence;
+        let incident = |n: u32| {
+            let slots = &inc.slots[inc.offsets[n as usize] as usize..inc.offsets[n as usize + 1] as usize];
+            let mut bricks: Vec<u32> = slots.iter().map(|s| s / 8).collect();
+            bricks.dedup();
+            bricks
+        };
+        let elements = &self.elements;
+        let alive = |b: u32| elements[b as usize].alive;
+        let n_nodes = self.x.len();
+        let parents = separation::split_nodes(&candidates, incident, &mut self.model.mesh.hexes, alive, &self.separation, n_nodes);
+        if !parents.is_empty() {
+            self.add_split_nodes(&parents);
+        }
+    }
+
+    /// Appends the nodes split from `parents` (the bricks already point at them): each copy
+    /// starts with its parent's position, velocity, acceleration, supports and contact
+    /// history; the lumped masses and volumes are summed again from the bricks, and the
+    /// forces of the last step (read by the trapezoidal work sums) are shared in proportion
+    /// to the new masses. Then the topology (incidence, faces, surface) is rebuilt.
+    pub(crate) fn add_split_nodes(&mut self, parents: &[u32]) {
+        let old_mass = self.mass.clone();
+        for &p in parents {
+            let p = p as usize;
+            self.model.mesh.coords.push(self.model.mesh.coords[p]);
+            for list in [&mut self.x, &mut self.v, &mut self.a, &mut self.f_ext_old, &mut self.f_contact_old] {
+                list.push(list[p]);
+            }
+            for list in [&mut self.f_ext, &mut self.f_contact, &mut self.f_int, &mut self.reaction] {
+                list.push([0.0; 3]);
+            }
+            for list in &mut self.tangential {
+                list.push(list[p]);
+            }
+            for list in &mut self.node_reference {
+                list.push(list[p]);
+            }
+            let new = self.prescribed.len() as u32;
+            let root = self.family[p];
+            self.family.push(root);
+            let prescribed = self.prescribed[p];
+            self.prescribed.push(prescribed);
+            for (b, bc) in self.model.velocity_bcs.iter_mut().enumerate() {
+                if prescribed.contains(&(b as u32)) {
+                    bc.nodes.push(new);
+                }
+            }
+            self.in_contact.push(false);
+            self.node_area.push(0.0);
+        }
+        let n_nodes = self.x.len();
+        (self.mass, self.node_volume) = lumped_mass_and_volume(&self.model.mesh.hexes, &self.elements, n_nodes);
+        // Every node of a split family (the parent and its copies) gets its share of the
+        // parent's last forces.
+        let mut family: Vec<usize> = parents.iter().map(|&p| p as usize).collect();
+        family.extend(old_mass.len()..n_nodes);
+        family.sort_unstable();
+        family.dedup();
+        let root: Vec<usize> = {
+            let mut root: Vec<usize> = (0..n_nodes).collect();
+            for (k, &p) in parents.iter().enumerate() {
+                root[old_mass.len() + k] = root[p as usize];
+            }
+            root
+        };
+        for n in family {
+            let share = self.mass[n] / old_mass[root[n]];
+            self.f_ext_old[n] = self.f_ext_old[n].map(|f| f * share);
+            self.f_contact_old[n] = self.f_contact_old[n].map(|f| f * share);
+        }
+        self.incidence = self.model.mesh.incidence();
+        self.faces = self.model.mesh.faces();
+        self.element_faces = faces_of_elements(&self.faces, self.elements.len());
+        self.separation.parents.extend_from_slice(parents);
+        self.rebuild_exterior();
     }
 
     fn rebuild_exterior(&mut self) {
@@ -708,7 +837,7 @@ fn element_loop<M: Material>(
     elements: &mut [ElementState],
     forces: &mut [[Vec3; 8]],
     buoyancy: &mut [f64],
-    events: &mut [u8],
+    (events, normals): (&mut [u8], &mut [Vec3]),
 ) -> PassSummary {
     const CHUNK: usize = 256;
     let chunks: Vec<PassSummary> = elements
@@ -716,10 +845,12 @@ fn element_loop<M: Material>(
         .zip(forces.par_chunks_mut(CHUNK))
         .zip(buoyancy.par_chunks_mut(CHUNK))
         .zip(events.par_chunks_mut(CHUNK))
+        .zip(normals.par_chunks_mut(CHUNK))
         .enumerate()
-        .map(|(c, (((els, fs), bs), evs))| {
+        .map(|(c, ((((els, fs), bs), evs), ns))| {
             let mut sum = PassSummary::default();
-            for (i, (((st, f), b), ev)) in els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut()).enumerate() {
+            let each = els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut().zip(ns.iter_mut()));
+            for (i, (((st, f), b), (ev, normal))) in each.enumerate() {
                 let e = c * CHUNK + i;
                 let hex = &mesh.hexes[e];
                 let xe: [Vec3; 8] = std::array::from_fn(|k| x[hex[k] as usize]);
@@ -754,6 +885,11 @@ fn element_loop<M: Material>(
                             sum.inverted = Some((e, vol));
                         }
                     }
+                    Event::Tension(n) => {
+                        sum.tension += 1;
+                        *ev = EVENT_TENSION;
+                        *normal = n;
+                    }
                 }
             }
             sum
@@ -765,6 +901,7 @@ fn element_loop<M: Material>(
         dt_element: if b.dt_min < a.dt_min { b.dt_element } else { a.dt_element },
         inverted: first_by_index(a.inverted, b.inverted),
         failed: a.failed + b.failed,
+        tension: a.tension + b.tension,
         internal: a.internal + b.internal,
         hourglass: a.hourglass + b.hourglass,
         eroded_now: a.eroded_now + b.eroded_now,
@@ -780,6 +917,8 @@ struct PassSummary {
     dt_element: usize,
     inverted: Option<(usize, f64)>,
     failed: usize,
+    /// Elements asking for a discrete crack.
+    tension: usize,
     internal: f64,
     hourglass: f64,
     eroded_now: f64,
@@ -787,8 +926,41 @@ struct PassSummary {
 
 impl Default for PassSummary {
     fn default() -> Self {
-        PassSummary { dt_min: f64::INFINITY, dt_element: 0, inverted: None, failed: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0 }
+        PassSummary { dt_min: f64::INFINITY, dt_element: 0, inverted: None, failed: 0, tension: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0 }
     }
+}
+
+/// Lumped nodal mass and volume: 1/8 of each brick's (eroded ones included), summed in
+/// element order.
+fn lumped_mass_and_volume(hexes: &[[u32; 8]], elements: &[ElementState], n_nodes: usize) -> (Vec<f64>, Vec<f64>) {
+    let (mut mass, mut volume) = (vec![0.0; n_nodes], vec![0.0; n_nodes]);
+    for (hex, st) in hexes.iter().zip(elements) {
+        for &n in hex {
+            mass[n as usize] += 0.125 * st.mass;
+            volume[n as usize] += 0.125 * st.volume0;
+        }
+    }
+    (mass, volume)
+}
+
+/// The six face ids of every element.
+fn faces_of_elements(faces: &[Face], n_elements: usize) -> Vec<[u32; 6]> {
+    let mut element_faces = vec![[u32::MAX; 6]; n_elements];
+    let mut filled = vec![0usize; n_elements];
+    for (f, face) in faces.iter().enumerate() {
+        for &e in face.elements.iter().filter(|&&e| e != NO_ELEMENT) {
+            element_faces[e as usize][filled[e as usize]] = f as u32;
+            filled[e as usize] += 1;
+        }
+    }
+    element_faces
+}
+
+/// Normal stress n . sigma . n of a material point (tension positive), sigma = s - p I.
+fn normal_stress(mp: &crate::fe::material::MaterialPoint, n: Vec3) -> f64 {
+    let s = mp.deviator;
+    let sn = [s[0] * n[0] + s[3] * n[1] + s[5] * n[2], s[3] * n[0] + s[1] * n[1] + s[4] * n[2], s[5] * n[0] + s[4] * n[1] + s[2] * n[2]];
+    hex8::dot(sn, n) - mp.pressure
 }
 
 fn face_area(f: &Face, x: &[Vec3]) -> f64 {

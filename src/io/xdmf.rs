@@ -41,6 +41,10 @@ pub struct XdmfFrame {
     pub node_fields: Vec<(String, usize)>,
     /// (field name, components: 1 or 3), one value per cell.
     pub cell_fields: Vec<(String, usize)>,
+    /// Set when the mesh's nodes have split since the start (discrete cracks): this frame's
+    /// node count; its connectivity is then `<h5_group>/hexahedra`.
+    #[serde(default)]
+    pub nodes: Option<usize>,
 }
 
 /// The node field that, listed with 3 components, is the frame's geometry.
@@ -109,6 +113,11 @@ fn frame_grid(mesh: &Mesh, index: usize, f: &XdmfFrame) -> Result<String, IoErro
         )));
     }
     let group = f.h5_group.trim_matches('/');
+    let own_hexes = join(group, "hexahedra");
+    let (n_nodes, hexes) = match f.nodes {
+        Some(n) => (n, own_hexes.as_str()),
+        None => (mesh.n_nodes, mesh.hexes),
+    };
     let mut s = format!("      <Grid Name=\"frame_{index}\" GridType=\"Uniform\">\n");
     s.push_str(&format!("        <Time Value=\"{:?}\"/>\n", f.time));
     s.push_str(&format!(
@@ -117,15 +126,15 @@ fn frame_grid(mesh: &Mesh, index: usize, f: &XdmfFrame) -> Result<String, IoErro
     ));
     s.push_str(&data_item(
         mesh.h5,
-        mesh.hexes,
+        hexes,
         &[mesh.n_cells, 8],
         Number::Int,
         10,
     ));
     s.push_str("        </Topology>\n");
-    s.push_str(&geometry(mesh, group, f)?);
+    s.push_str(&geometry(mesh, n_nodes, group, f)?);
     for (name, nc) in f.node_fields.iter().filter(|(n, _)| n != FRAME_COORDINATES) {
-        s.push_str(&attribute(mesh.h5, group, name, *nc, "Node", mesh.n_nodes)?);
+        s.push_str(&attribute(mesh.h5, group, name, *nc, "Node", n_nodes)?);
     }
     for (name, nc) in &f.cell_fields {
         s.push_str(&attribute(mesh.h5, group, name, *nc, "Cell", mesh.n_cells)?);
@@ -134,7 +143,7 @@ fn frame_grid(mesh: &Mesh, index: usize, f: &XdmfFrame) -> Result<String, IoErro
     Ok(s)
 }
 
-fn geometry(mesh: &Mesh, group: &str, f: &XdmfFrame) -> Result<String, IoError> {
+fn geometry(mesh: &Mesh, n_nodes: usize, group: &str, f: &XdmfFrame) -> Result<String, IoError> {
     let path = match f.node_fields.iter().find(|(n, _)| n == FRAME_COORDINATES) {
         None => mesh.coords.to_string(),
         Some((_, 3)) => join(group, FRAME_COORDINATES),
@@ -146,7 +155,7 @@ fn geometry(mesh: &Mesh, group: &str, f: &XdmfFrame) -> Result<String, IoError> 
     };
     Ok(format!(
         "        <Geometry GeometryType=\"XYZ\">\n{}        </Geometry>\n",
-        data_item(mesh.h5, &path, &[mesh.n_nodes, 3], Number::Float, 10)
+        data_item(mesh.h5, &path, &[n_nodes, 3], Number::Float, 10)
     ))
 }
 
@@ -226,6 +235,7 @@ mod tests {
                 .map(|(n, c)| (n.to_string(), *c))
                 .collect(),
             cell_fields: vec![("stress_vm".into(), 1)],
+            nodes: None,
         }
     }
 

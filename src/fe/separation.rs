@@ -1,0 +1,374 @@
+//! Discrete cracks by inter-element separation (`fe.material.tensile_failure = "separate"`).
+//!
+//! When a brick's largest principal stress reaches the tensile strength (`element::step`
+//! samples it at the extreme fibres), the face of that brick most nearly normal to the
+//! principal direction separates from the brick across it: the pair joins the set of opened
+//! faces. A node then splits into as many nodes as there are groups of its live bricks that
+//! are still joined to each other through faces that contain the node and have not opened
+//! (the fragmentation rule of Pandolfi & Ortiz 2002, "An efficient adaptive procedure for
+//! three-dimensional fragmentation simulations", Eng. Comput. 18:148-159, without cohesive
+//! law: an opened face carries no tension). A crack therefore opens where it reaches the
+//! surface or where a line of opened faces runs through a node; at a crack tip inside the ice
+//! the node stays whole. The pieces keep their bricks' full stiffness.
+//!
+//! Closing: the two sides of an opened face start on top of each other, every node of one side
+//! on a vertex of the other, where the node-to-face self-contact is not conservative (a node
+//! on a vertex is behind one face or another as it moves; measured on the Uikku case: the
+//! contact made 1.9 kJ in 0.05 s). So the self-contact leaves out the faces that hold a copy of
+//! the node (`family`), and each split corner of an opened face is held instead by a
+//! unilateral penalty spring between its two copies along the face's normal n (outward of the
+//! first brick): with gap g = (x_b - x_a) . n < 0, f_b = k (-g) n - friction, f_a = -f_b, k a
+//! quarter (the corner's share of the face) of the self-contact's f m*/dt0^2, Coulomb friction
+//! `fe.contact.self_friction` regularised by the slip in one step, as in `self_contact`. The
+//! spring holds while the copies are within the self-contact's search depth of each other
+//! along the face; beyond that the self-contact with the neighbouring faces takes over. A
+//! spring that comes into play with its copies already past each other (they slid apart and
+//! met again the wrong way round) pushes only with the gap its motion makes from then on: the
+//! revealed-penetration rule of the rigid contact (`contact` module header).
+//!
+//! A split node keeps its position and velocity in every copy; the mass and volume of its
+//! bricks go with the copy they now belong to (lumped, 1/8 of each brick), so mass and
+//! momentum are conserved. The copy that keeps the node's number is the group of its lowest
+//! brick; new nodes are numbered after the existing ones in the order the split finds them
+//! (nodes in ascending order), so a run is the same for any thread count.
+
+use std::collections::BTreeSet;
+
+use crate::fe::contact::{pushing_depth, Revealed};
+use crate::fe::hex8::{self, Vec3};
+use crate::fe::mesh::{Face, HEX_FACES, NO_ELEMENT};
+use crate::fe::self_contact::SelfContactParams;
+
+/// A face turns only where its normal is within 45 degrees of the principal direction.
+const MIN_ALIGNMENT: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
+/// The opened faces and the nodes the separation has added.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Separation {
+    /// Pairs of bricks (lower id first) whose shared face has opened.
+    pub opened: BTreeSet<(u32, u32)>,
+    /// For every node added by splitting (numbered from the initial node count on, in this
+    /// order), the node it was split from.
+    pub parents: Vec<u32>,
+    /// The opened faces in the order they opened, with their corners in both bricks.
+    pub faces: Vec<OpenedFace>,
+}
+
+/// A face opened between two bricks: corner i is local node `corners[0][i]` of `elements[0]`
+/// and `corners[1][i]` of `elements[1]`; the first brick's corners go round its face outward.
+/// Local numbers do not change when nodes split.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct OpenedFace {
+    pub elements: [u32; 2],
+    pub corners: [[u8; 4]; 2],
+    /// Revealed-penetration state of each corner's closure spring (None: open).
+    pub closing: [Option<Revealed>; 4],
+}
+
+impl OpenedFace {
+    /// The face shared by bricks `a` and `b` (before their nodes split).
+    pub fn between(a: u32, b: u32, hexes: &[[u32; 8]]) -> Option<OpenedFace> {
+        let (ha, hb) = (&hexes[a as usize], &hexes[b as usize]);
+        let local = HEX_FACES
+            .iter()
+            .find(|f| f.iter().all(|&k| hb.contains(&ha[k])))?;
+        let in_b = local.map(|k| hb.iter().position(|&n| n == ha[k]).unwrap_or(0) as u8);
+        Some(OpenedFace {
+            elements: [a, b],
+            corners: [local.map(|k| k as u8), in_b],
+            closing: [None; 4],
+        })
+    }
+}
+
+/// A crack-closure force: `force` on node `b`, its negative on node `a`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Closure {
+    pub a: u32,
+    pub b: u32,
+    pub force: Vec3,
+}
+
+/// Closure springs of the split corners of the opened faces (module header), in face order.
+#[allow(clippy::too_many_arguments)]
+pub fn closure_forces(
+    sep: &mut Separation,
+    hexes: &[[u32; 8]],
+    alive: impl Fn(u32) -> bool,
+    x: &[Vec3],
+    v: &[Vec3],
+    mass: &[f64],
+    p: &SelfContactParams,
+    dt: f64,
+    dt_initial: f64,
+) -> Vec<Closure> {
+    let mut out = Vec::new();
+    for face in &mut sep.faces {
+        let [e0, e1] = face.elements;
+        if !(alive(e0) && alive(e1)) {
+            face.closing = [None; 4];
+            continue;
+        }
+        let side = |s: usize| face.corners[s].map(|k| hexes[face.elements[s] as usize][k as usize]);
+        let (a, b) = (side(0), side(1));
+        let pa = a.map(|n| x[n as usize]);
+        let c = hex8::cross(hex8::sub(pa[2], pa[0]), hex8::sub(pa[3], pa[1]));
+        let normal = c.map(|q| q / hex8::dot(c, c).sqrt());
+        for i in 0..4 {
+            let (na, nb) = (a[i] as usize, b[i] as usize);
+            let d = hex8::sub(x[nb], x[na]);
+            let gap = hex8::dot(d, normal);
+            let along = hex8::sub(d, normal.map(|q| q * gap));
+            if na == nb || gap >= 0.0 || hex8::dot(along, along) > p.depth * p.depth {
+                face.closing[i] = None;
+                continue;
+            }
+            let v_rel = hex8::sub(v[nb], v[na]);
+            let approach = (-hex8::dot(v_rel, normal)).max(0.0) * dt;
+            let pushing = pushing_depth(&mut face.closing[i], -gap, approach, true, false);
+            let m_star = mass[na] * mass[nb] / (mass[na] + mass[nb]);
+            let k = 0.25 * p.penalty_factor * m_star / (dt_initial * dt_initial);
+            let f_n = k * pushing;
+            let v_t = hex8::sub(v_rel, normal.map(|q| q * hex8::dot(v_rel, normal)));
+            let slip = hex8::dot(v_t, v_t).sqrt();
+            let f_t = if slip > 0.0 {
+                (p.friction * f_n).min(k * slip * dt) / slip
+            } else {
+                0.0
+            };
+            let force = hex8::add(normal.map(|q| q * f_n), v_t.map(|q| -q * f_t));
+            out.push(Closure {
+                a: na as u32,
+                b: nb as u32,
+                force,
+            });
+        }
+    }
+    out
+}
+
+impl Separation {
+    pub fn is_open(&self, a: u32, b: u32) -> bool {
+        self.opened.contains(&(a.min(b), a.max(b)))
+    }
+}
+
+/// The face of brick `e` to open for a tension along `normal`: among its faces within 45
+/// degrees of the normal that have a live brick across, the one across which that brick's
+/// stress pulls hardest. None when one of those faces has opened already (the brick has its
+/// crack in this direction) or none has a neighbour.
+pub fn face_to_open(
+    e: u32,
+    normal: Vec3,
+    element_faces: &[u32; 6],
+    faces: &[Face],
+    x: &[Vec3],
+    alive: impl Fn(u32) -> bool,
+    stress_across: impl Fn(u32, Vec3) -> f64,
+    sep: &Separation,
+) -> Option<(u32, u32)> {
+    let mut best: Option<(f64, u32)> = None;
+    for &f in element_faces {
+        let face = &faces[f as usize];
+        let other = if face.elements[0] == e {
+            face.elements[1]
+        } else {
+            face.elements[0]
+        };
+        let n = face_normal(face, x);
+        if hex8::dot(n, normal).abs() < MIN_ALIGNMENT {
+            continue;
+        }
+        if other == NO_ELEMENT || !alive(other) {
+            continue;
+        }
+        if sep.is_open(e, other) {
+            return None;
+        }
+        let pull = stress_across(other, n);
+        if best.is_none_or(|(p, _)| pull > p) {
+            best = Some((pull, other));
+        }
+    }
+    best.map(|(_, other)| (e.min(other), e.max(other)))
+}
+
+/// Unit normal of a quadrilateral face (cross product of its diagonals).
+fn face_normal(face: &Face, x: &[Vec3]) -> Vec3 {
+    let p = face.nodes.map(|i| x[i as usize]);
+    let c = hex8::cross(hex8::sub(p[2], p[0]), hex8::sub(p[3], p[1]));
+    let len = hex8::dot(c, c).sqrt();
+    c.map(|a| a / len)
+}
+
+/// Splits the nodes in `candidates` (ascending) where their live bricks fall into groups
+/// joined only across opened faces: the bricks of every group but the first (the group of
+/// the lowest brick) are renumbered onto a new node. `incident[n]` lists the bricks of node
+/// n. Returns the new nodes' parents, in the order of their numbers from `n_nodes` on.
+pub fn split_nodes(
+    candidates: &[u32],
+    incident: impl Fn(u32) -> Vec<u32>,
+    hexes: &mut [[u32; 8]],
+    alive: impl Fn(u32) -> bool,
+    sep: &Separation,
+    n_nodes: usize,
+) -> Vec<u32> {
+    let mut parents = Vec::new();
+    for &node in candidates {
+        let bricks: Vec<u32> = incident(node).into_iter().filter(|&e| alive(e)).collect();
+        let group = groups(&bricks, hexes, sep);
+        let n_groups = group.iter().copied().max().map_or(0, |g| g + 1);
+        for g in 1..n_groups {
+            let new = (n_nodes + parents.len()) as u32;
+            parents.push(node);
+            for (&e, _) in bricks.iter().zip(&group).filter(|(_, &b)| b == g) {
+                for slot in hexes[e as usize].iter_mut().filter(|n| **n == node) {
+                    *slot = new;
+                }
+            }
+        }
+    }
+    parents
+}
+
+/// Group number of each brick of a node (bricks ascending): bricks sharing a face that has
+/// not opened are in one group; groups are numbered in the order of their lowest brick.
+fn groups(bricks: &[u32], hexes: &[[u32; 8]], sep: &Separation) -> Vec<usize> {
+    let m = bricks.len();
+    let mut root: Vec<usize> = (0..m).collect();
+    fn find(root: &mut [usize], mut i: usize) -> usize {
+        while root[i] != i {
+            root[i] = root[root[i]];
+            i = root[i];
+        }
+        i
+    }
+    for i in 0..m {
+        for j in i + 1..m {
+            let (a, b) = (bricks[i], bricks[j]);
+            if sep.is_open(a, b) || shared_nodes(&hexes[a as usize], &hexes[b as usize]) < 4 {
+                continue;
+            }
+            let (ri, rj) = (find(&mut root, i), find(&mut root, j));
+            if ri != rj {
+                root[ri.max(rj)] = ri.min(rj);
+            }
+        }
+    }
+    let mut number = vec![usize::MAX; m];
+    let mut next = 0;
+    (0..m)
+        .map(|i| {
+            let r = find(&mut root, i);
+            if number[r] == usize::MAX {
+                number[r] = next;
+                next += 1;
+            }
+            number[r]
+        })
+        .collect()
+}
+
+fn shared_nodes(a: &[u32; 8], b: &[u32; 8]) -> usize {
+    a.iter().filter(|n| b.contains(n)).count()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fe::mesh::block;
+
+    fn incident_of(hexes: &[[u32; 8]]) -> impl Fn(u32) -> Vec<u32> + '_ {
+        move |n| {
+            (0..hexes.len() as u32)
+                .filter(|&e| hexes[e as usize].contains(&n))
+                .collect()
+        }
+    }
+
+    #[test]
+    fn a_crack_through_a_bar_splits_its_four_nodes() {
+        // Two bricks side by side share 4 nodes; opening their face splits each of them.
+        let mesh = block([0.0; 3], [2.0, 1.0, 1.0], [2, 1, 1]).unwrap();
+        let mut hexes = mesh.hexes.clone();
+        let mut sep = Separation::default();
+        sep.opened.insert((0, 1));
+        let shared: Vec<u32> = hexes[0]
+            .iter()
+            .copied()
+            .filter(|n| hexes[1].contains(n))
+            .collect();
+        let mut candidates = shared.clone();
+        candidates.sort_unstable();
+        let parents = split_nodes(
+            &candidates,
+            incident_of(&mesh.hexes.clone()),
+            &mut hexes,
+            |_| true,
+            &sep,
+            12,
+        );
+        assert_eq!(parents, candidates);
+        assert_eq!(shared_nodes(&hexes[0], &hexes[1]), 0);
+        // Brick 0 keeps the old numbers, brick 1 has the new ones 12..16.
+        assert_eq!(hexes[0], mesh.hexes[0]);
+        assert!(hexes[1].iter().filter(|&&n| n >= 12).count() == 4);
+    }
+
+    #[test]
+    fn a_crack_tip_inside_the_ice_does_not_open() {
+        // 2 x 2 bricks in plane, one layer: the top node at the centre has four bricks. One
+        // opened face leaves them joined round the other three; two opened faces in a line
+        // (a crack through the node) split it in two.
+        let mesh = block([0.0; 3], [2.0, 2.0, 1.0], [2, 2, 1]).unwrap();
+        let centre = mesh
+            .nodes_where(|p| (p[0] - 1.0).abs() < 1e-9 && (p[1] - 1.0).abs() < 1e-9 && p[2] > 0.5)
+            [0];
+        let across_x = |hexes: &[[u32; 8]]| {
+            // pairs of bricks side by side along x (centroids differ in x only)
+            let c = |e: usize| {
+                [0, 1].map(|d| {
+                    hexes[e]
+                        .iter()
+                        .map(|&n| mesh.coords[n as usize][d])
+                        .sum::<f64>()
+                        / 8.0
+                })
+            };
+            let mut pairs = Vec::new();
+            for a in 0..4 {
+                for b in a + 1..4 {
+                    let (ca, cb) = (c(a), c(b));
+                    if (ca[1] - cb[1]).abs() < 1e-9 {
+                        pairs.push((a as u32, b as u32));
+                    }
+                }
+            }
+            pairs
+        };
+        let pairs = across_x(&mesh.hexes);
+        assert_eq!(pairs.len(), 2);
+        let mut sep = Separation::default();
+        sep.opened.insert(pairs[0]);
+        let mut hexes = mesh.hexes.clone();
+        let parents = split_nodes(
+            &[centre],
+            incident_of(&mesh.hexes),
+            &mut hexes,
+            |_| true,
+            &sep,
+            mesh.n_nodes(),
+        );
+        assert!(parents.is_empty(), "a crack tip must not split the node");
+        sep.opened.insert(pairs[1]);
+        let parents = split_nodes(
+            &[centre],
+            incident_of(&mesh.hexes),
+            &mut hexes,
+            |_| true,
+            &sep,
+            mesh.n_nodes(),
+        );
+        assert_eq!(parents, vec![centre]);
+    }
+}
