@@ -322,6 +322,21 @@ pub(crate) fn behind_triangle(q: Vec3, t: [Vec3; 3], depth: f64, edge_tolerance:
 mod tests {
     use super::*;
 
+    /// A brick leaning +x by 0.2 (its top face spans x in [0.2, 1.2]): a node beside it, past
+    /// its leaning side face, lies behind the top face's plane within the search depth with its
+    /// projection inside the face, yet it has not come through the top face.
+    #[test]
+    fn a_node_beside_a_brick_has_not_come_through_its_top_face() {
+        let mut mesh = crate::fe::mesh::block([0.0; 3], [1.0; 3], [1, 1, 1]).unwrap();
+        mesh.coords.iter_mut().filter(|p| p[2] > 0.5).for_each(|p| p[0] += 0.2);
+        let (x, hex) = (mesh.coords.clone(), mesh.hexes[0]);
+        let beside = [1.15, 0.5, 0.3];
+        let top = crate::fe::mesh::HEX_FACES[1].map(|k| x[hex[k] as usize]);
+        assert!(behind_triangle(beside, [top[0], top[1], top[2]], 1.0, 0.0).is_some());
+        assert!(!inside_brick(beside, &hex, &x));
+        assert!(inside_brick([0.9, 0.5, 0.3], &hex, &x));
+    }
+
     #[test]
     fn point_behind_a_triangle() {
         let t = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
