@@ -29,65 +29,16 @@
 //!   force across the face vanishes within one step), a few % of this small beam's energy, so
 //!   the run's watchdog limit is raised.
 
-use shipice::fe::element::{HourglassForm, KernelParams};
-use shipice::fe::material::{ElasticPlasticFailure, TensileResponse};
-use shipice::fe::mesh;
-use shipice::fe::model::{MaterialModel, Model, NodalLoad, VelocityBc};
+#[path = "common/cantilever.rs"]
+mod cantilever;
+
+use cantilever::{critical_load, A, B, E, H, L, N_DEPTH};
+use shipice::fe::material::TensileResponse;
+use shipice::fe::model::Model;
 use shipice::fe::solver::Simulation;
 
-const E: f64 = 1.0e4;
-const L: f64 = 10.0;
-const H: f64 = 1.0;
-const B: f64 = 1.0;
-const N_DEPTH: usize = 2;
-const SIGMA_F: f64 = 1.5;
-const A: f64 = H / N_DEPTH as f64;
-
-fn critical_load() -> f64 {
-    SIGMA_F * B * H * H / (6.0 * (L - 0.5 * A))
-}
-
 fn model(load: f64) -> Model {
-    let n = [10 * N_DEPTH, N_DEPTH, N_DEPTH];
-    let mesh = mesh::block([0.0; 3], [L, B, H], n).unwrap();
-    let root = mesh.nodes_where(|p| p[0] < 1e-9);
-    let tip = mesh.nodes_where(|p| (p[0] - L).abs() < 1e-9);
-    let per_node = load / tip.len() as f64;
-    let omega1 = 1.875f64.powi(2) * (E * B * H.powi(3) / 12.0 / (B * H * L.powi(4))).sqrt();
-    let ice = ElasticPlasticFailure {
-        bulk: E / 3.0,
-        shear: E / 2.0,
-        yield_stress: 1e3 * SIGMA_F,
-        hardening: 0.0,
-        failure_strain: 10.0,
-        cutoff_pressure: -1e12,
-        tensile_strength: SIGMA_F,
-        tensile_response: TensileResponse::Separate,
-    };
-    Model {
-        mesh,
-        material: MaterialModel::ElasticPlasticFailure(ice),
-        density: 1.0,
-        kernel: KernelParams {
-            hourglass: HourglassForm::Physical,
-            hourglass_coefficient: 0.1,
-            q_quadratic: 1.5,
-            q_linear: 0.06,
-            erode_failed: true,
-        },
-        time_step_scale: 0.9,
-        gravity: [0.0; 3],
-        water: None,
-        velocity_bcs: vec![VelocityBc::fixed("root", root)],
-        loads: vec![NodalLoad {
-            name: "tip".into(),
-            nodes: tip,
-            force_per_node: [0.0, 0.0, -per_node],
-            ramp_time: 5.0,
-        }],
-        mass_damping: 2.0 * omega1,
-        initial_velocity: [0.0; 3],
-    }
+    cantilever::model(load, TensileResponse::Separate)
 }
 
 struct Outcome {
