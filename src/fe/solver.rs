@@ -706,21 +706,18 @@ impl Simulation {
         }
         let n_nodes = self.x.len();
         (self.mass, self.node_volume) = lumped_mass_and_volume(&self.model.mesh.hexes, &self.elements, n_nodes);
-        // Every node of a split family (the parent and its copies) gets its share of the
-        // parent's last forces.
-        let mut family: Vec<usize> = parents.iter().map(|&p| p as usize).collect();
-        family.extend(old_mass.len()..n_nodes);
-        family.sort_unstable();
-        family.dedup();
-        let root: Vec<usize> = {
-            let mut root: Vec<usize> = (0..n_nodes).collect();
-            for (k, &p) in parents.iter().enumerate() {
-                root[old_mass.len() + k] = root[p as usize];
-            }
-            root
-        };
-        for n in family {
-            let share = self.mass[n] / old_mass[root[n]];
+        // The split nodes and their copies share the last forces of the node they were before
+        // this call (`before`: itself for an old node, its parent's for a copy) by mass.
+        let mut sharing: Vec<usize> = parents.iter().map(|&p| p as usize).collect();
+        sharing.extend(old_mass.len()..n_nodes);
+        sharing.sort_unstable();
+        sharing.dedup();
+        let mut before: Vec<usize> = (0..n_nodes).collect();
+        for (k, &p) in parents.iter().enumerate() {
+            before[old_mass.len() + k] = before[p as usize];
+        }
+        for n in sharing {
+            let share = self.mass[n] / old_mass[before[n]];
             self.f_ext_old[n] = self.f_ext_old[n].map(|f| f * share);
             self.f_contact_old[n] = self.f_contact_old[n].map(|f| f * share);
         }
