@@ -351,24 +351,11 @@ mod tests {
         let mut sep = Separation::default();
         sep.opened.insert(pairs[0]);
         let mut hexes = mesh.hexes.clone();
-        let parents = split_nodes(
-            &[centre],
-            incident_of(&mesh.hexes),
-            &mut hexes,
-            |_| true,
-            &sep,
-            mesh.n_nodes(),
-        );
+        let split_centre = |sep: &Separation, hexes: &mut [[u32; 8]]| split_nodes(&[centre], incident_of(&mesh.hexes), hexes, |_| true, sep, mesh.n_nodes());
+        let parents = split_centre(&sep, &mut hexes);
         assert!(parents.is_empty(), "a crack tip must not split the node");
         sep.opened.insert(pairs[1]);
-        let parents = split_nodes(
-            &[centre],
-            incident_of(&mesh.hexes),
-            &mut hexes,
-            |_| true,
-            &sep,
-            mesh.n_nodes(),
-        );
+        let parents = split_centre(&sep, &mut hexes);
         assert_eq!(parents, vec![centre]);
     }
 }
