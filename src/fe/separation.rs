@@ -286,6 +286,42 @@ mod tests {
         }
     }
 
+    /// Closing a crack: the second brick's copies pushed 1 mm back into the first brick (as far
+    /// as their approach speed takes them in the step) are held by k = f m*/dt0^2 / 4 per face
+    /// corner along the face normal (+x, out of the first brick), the reaction on the first
+    /// brick's copies; no slip, no friction. An open crack (copies apart) pushes nothing.
+    #[test]
+    fn a_closing_crack_is_held_by_its_corner_springs() {
+        let mesh = block([0.0; 3], [2.0, 1.0, 1.0], [2, 1, 1]).unwrap();
+        let mut hexes = mesh.hexes.clone();
+        let mut sep = Separation::default();
+        sep.opened.insert((0, 1));
+        sep.faces.push(OpenedFace::between(0, 1, &hexes).unwrap());
+        let shared: Vec<u32> = hexes[0].iter().copied().filter(|n| hexes[1].contains(n)).collect();
+        let parents = split_nodes(&shared, incident_of(&mesh.hexes), &mut hexes, |_| true, &sep, 12);
+        let mut x = mesh.coords.clone();
+        x.extend(parents.iter().map(|&p| mesh.coords[p as usize]));
+        let (dt, dt0, delta) = (1e-3, 1e-3, 1e-3);
+        let mut v = vec![[0.0; 3]; x.len()];
+        for n in 12..16 {
+            x[n][0] -= delta;
+            v[n][0] = -delta / dt;
+        }
+        let mass = vec![2.0; x.len()];
+        let p = SelfContactParams { penalty_factor: 0.1, friction: 0.25, depth: 0.5, margin: 0.1 };
+        let forces = closure_forces(&mut sep, &hexes, |_| true, &x, &v, &mass, &p, dt, dt0);
+        assert_eq!(forces.len(), 4);
+        let k = 0.25 * p.penalty_factor * 1.0 / (dt0 * dt0);
+        for c in &forces {
+            assert!(c.b >= 12 && c.a < 12, "{c:?}");
+            assert!((c.force[0] - k * delta).abs() < 1e-9 * k * delta && c.force[1].abs() < 1e-12 && c.force[2].abs() < 1e-12, "{c:?}");
+        }
+        for n in 12..16 {
+            x[n][0] += 2.0 * delta;
+        }
+        assert!(closure_forces(&mut sep, &hexes, |_| true, &x, &v, &mass, &p, dt, dt0).is_empty());
+    }
+
     #[test]
     fn a_crack_through_a_bar_splits_its_four_nodes() {
         // Two bricks side by side share 4 nodes; opening their face splits each of them.
