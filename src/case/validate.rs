@@ -177,6 +177,8 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("fe.cone.speed", fe.cone.speed, Ge(0.0), Hi::Any, "m/s"),
         ("fe.cone.plate_size", fe.cone.plate_size, Gt(0.0), Hi::Any, "m"),
         ("fe.sheet.bow_gap", fe.sheet.bow_gap, Ge(0.0), Hi::Any, "m"),
+        // 1.5 at most: beyond that it is a jump in size, not a grading (docs/fe-model.md "Ship in ice").
+        ("fe.sheet.growth", fe.sheet.growth, Ge(1.0), Le(1.5), ""),
         // sqrt(f) < 2 keeps a node on its penalty spring stable; 1 is already stiff.
         ("fe.contact.penalty_factor", fe.contact.penalty_factor, Gt(0.0), Le(1.0), ""),
         ("fe.contact.decay", fe.contact.decay, Ge(0.0), Hi::Any, "s/m"),
@@ -192,7 +194,7 @@ fn ranges(case: &Case) -> Vec<Range> {
             list.push((key, mu, Ge(0.0), Le(1.0), ""));
         }
     }
-    for (key, side) in [("fe.sheet.length", fe.sheet.length), ("fe.sheet.width", fe.sheet.width)] {
+    for (key, side) in [("fe.sheet.length", fe.sheet.length), ("fe.sheet.width", fe.sheet.width), ("fe.sheet.max_element_size", fe.sheet.max_element_size)] {
         if let Some(side) = side {
             list.push((key, side, Gt(0.0), Le(1e4), "m"));
         }

@@ -174,17 +174,25 @@ pub fn block(origin: [f64; 3], size: [f64; 3], n: [usize; 3]) -> Result<Mesh, Me
     if n.iter().any(|&k| k == 0) || size.iter().any(|&s| !(s > 0.0)) {
         return Err(MeshError(format!("block mesh needs positive sizes and counts, got size {size:?}, n {n:?}")));
     }
-    let [nx, ny, nz] = n;
+    let lines: [Vec<f64>; 3] = std::array::from_fn(|a| (0..=n[a]).map(|i| origin[a] + size[a] * i as f64 / n[a] as f64).collect());
+    block_on_lines(&lines[0], &lines[1], &lines[2])
+}
+
+/// A structured brick mesh on the node lines `xs`, `ys`, `zs` (each increasing, at least two),
+/// numbered as `block`.
+pub fn block_on_lines(xs: &[f64], ys: &[f64], zs: &[f64]) -> Result<Mesh, MeshError> {
+    for (axis, lines) in [("x", xs), ("y", ys), ("z", zs)] {
+        if lines.len() < 2 || lines.windows(2).any(|w| !(w[1] > w[0])) {
+            return Err(MeshError(format!("block mesh needs at least two increasing node lines along {axis}, got {lines:?}")));
+        }
+    }
+    let [nx, ny, nz] = [xs.len() - 1, ys.len() - 1, zs.len() - 1];
     let node = |i: usize, j: usize, k: usize| (i + (nx + 1) * (j + (ny + 1) * k)) as u32;
     let mut coords = Vec::with_capacity((nx + 1) * (ny + 1) * (nz + 1));
-    for k in 0..=nz {
-        for j in 0..=ny {
-            for i in 0..=nx {
-                coords.push([
-                    origin[0] + size[0] * i as f64 / nx as f64,
-                    origin[1] + size[1] * j as f64 / ny as f64,
-                    origin[2] + size[2] * k as f64 / nz as f64,
-                ]);
+    for &z in zs {
+        for &y in ys {
+            for &x in xs {
+                coords.push([x, y, z]);
             }
         }
     }

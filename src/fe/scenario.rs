@@ -21,7 +21,7 @@ use crate::case::{Case, TensileFailure, Erosion, FarEdges, HourglassForm as Case
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure, TensileResponse};
-use crate::fe::mesh::{block, voxel_cone, Mesh, MeshError, VoxelGrid};
+use crate::fe::mesh::{block_on_lines, block, voxel_cone, Mesh, MeshError, VoxelGrid};
 use crate::fe::hex8::Vec3;
 use crate::fe::rigid::RigidBody;
 use crate::fe::self_contact::SelfContactParams;
@@ -86,6 +86,63 @@ pub fn kernel(case: &Case) -> KernelParams {
 
 fn divisions(length: f64, element_size: f64) -> usize {
     ((length / element_size).round() as usize).max(1)
+}
+
+/// `n` equal elements over [start, start + size], with the node coordinates of `mesh::block`.
+fn uniform_lines(start: f64, size: f64, n: usize) -> Vec<f64> {
+    (0..=n).map(|i| start + size * i as f64 / n as f64).collect()
+}
+
+/// In-plane sizes of the ship scenario's sheet: `fe.element_size` in a core, growing
+/// geometrically by `fe.sheet.growth` outside it up to `fe.sheet.max_element_size` (default
+/// twice the ice thickness). The floating-plate point load of tests/hertz_floating_plate.rs is
+/// within 1 % of Hertz's deflection on such a mesh (0.5 h at the load, growth 1.08, cap 2 h).
+struct Grading {
+    size: f64,
+    growth: f64,
+    max: f64,
+}
+
+impl Grading {
+    fn of(case: &Case) -> Grading {
+        let sheet = &case.fe.sheet;
+        let max = sheet.max_element_size.unwrap_or(2.0 * case.ice.thickness);
+        Grading { size: case.fe.element_size, growth: sheet.growth, max }
+    }
+
+    /// Elements of the core over a span whose core reaches `core` from its start.
+    fn core_elements(&self, core: f64) -> usize {
+        (core.max(0.0) / self.size).ceil() as usize
+    }
+
+    /// No element grows over a span whose core reaches `core` from its start: growth 1, a cap
+    /// below one step of growth, or a core that leaves less than one grown element.
+    fn is_uniform_over(&self, span: f64, core: f64) -> bool {
+        let rest = span - self.core_elements(core) as f64 * self.size;
+        self.growth <= 1.0 || self.max < self.growth * self.size || rest < self.growth * self.size
+    }
+
+    /// Node lines from `start` to `end`: elements of `fe.element_size` up to the first line at
+    /// or beyond `core` (a coordinate), then sizes size g, size g^2, ... capped at the maximum,
+    /// the graded part stretched (by less than one element) to end at `end`, as the plate of
+    /// tests/hertz_floating_plate.rs. Uniform (`divisions`) where no element grows.
+    fn lines(&self, start: f64, end: f64, core: f64) -> Vec<f64> {
+        let span = end - start;
+        if self.is_uniform_over(span, core - start) {
+            return uniform_lines(start, span, divisions(span, self.size));
+        }
+        let n_core = self.core_elements(core - start);
+        let mut at: Vec<f64> = (0..=n_core).map(|i| i as f64 * self.size).collect();
+        let graded_from = n_core as f64 * self.size;
+        let mut a = (self.size * self.growth).min(self.max);
+        while *at.last().unwrap_or(&0.0) < span - 0.5 * a {
+            at.push(at.last().unwrap_or(&0.0) + a);
+            a = (a * self.growth).min(self.max);
+        }
+        let last = *at.last().unwrap_or(&span);
+        let stretch = (span - graded_from) / (last - graded_from);
+        at.iter().map(|&p| start + if p > graded_from { graded_from + (p - graded_from) * stretch } else { p }).collect()
+    }
 }
 
 /// A model with the rigid bodies it is in contact with.
@@ -316,18 +373,30 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
             "ice sheet: width {width:.2} m leaves {side:.2} m of ice beside the {channel:.2} m channel, less than one element ({es} m)"
         )));
     }
-    let nx = divisions(length, es);
+    let grading = Grading::of(case);
+    let lc = characteristic_length(case);
+    let xs = grading.lines(0.0, length, case.fe.sheet.bow_gap + case.ship.speed * case.run.end_time + lc);
+    let zs = uniform_lines(z_bottom, h, case.fe.layers);
+    // The refined core across the track: the hull's breadth and l_c / 2 beyond each side, where
+    // the shoulders' breaking arcs (radius about l_c / 2, models.md section 2) reach.
+    let y_core = 0.5 * breadth + 0.5 * lc;
     let mut mesh = if channel == 0.0 {
         // An even count puts a node line on y = 0, the stem's plane, where the bow meets the ice
         // first: with an odd one (105 across at 0.8 m) the stem met the ice face between two
         // node lines 0.4 m off it, and test 301 at 0.2 m/s had its first force at 1.26 s, not
         // at bow_gap / v = 0.25 s.
-        let ny = 2 * divisions(0.5 * width, es);
-        block([0.0, -0.5 * width, z_bottom], [length, width, h], [nx, ny, case.fe.layers])?
+        let ys = if grading.is_uniform_over(0.5 * width, y_core) {
+            uniform_lines(-0.5 * width, width, 2 * divisions(0.5 * width, es))
+        } else {
+            let half = grading.lines(0.0, 0.5 * width, y_core);
+            half.iter().rev().map(|y| -y).chain(half[1..].iter().copied()).collect()
+        };
+        block_on_lines(&xs, &ys, &zs)?
     } else {
-        let n = [nx, divisions(side, es), case.fe.layers];
-        let mut m = block([0.0, -0.5 * width, z_bottom], [length, side, h], n)?;
-        m.append(&block([0.0, 0.5 * channel, z_bottom], [length, side, h], n)?);
+        let outer = grading.lines(0.5 * channel, 0.5 * width, y_core);
+        let left: Vec<f64> = outer.iter().rev().map(|y| -y).collect();
+        let mut m = block_on_lines(&xs, &left, &zs)?;
+        m.append(&block_on_lines(&xs, &outer, &zs)?);
         m
     };
     let tol = 1e-6 * es;
@@ -397,5 +466,48 @@ mod tests {
         assert!(coords.iter().any(|p| p[1].abs() < 1e-9), "no node on y = 0");
         let across = coords.iter().map(|p| (p[1] * 1e6).round() as i64).collect::<std::collections::BTreeSet<_>>().len() - 1;
         assert_eq!(across % 2, 0, "{across} divisions across");
+    }
+
+    /// Distinct node coordinates along one axis.
+    fn lines_along(coords: &[Vec3], axis: usize) -> Vec<f64> {
+        let set: std::collections::BTreeSet<i64> = coords.iter().map(|p| (p[axis] * 1e9).round() as i64).collect();
+        set.into_iter().map(|v| v as f64 * 1e-9).collect()
+    }
+
+    /// The graded sheet of test 301 (1.04 m ice, 0.8 m elements, 80 s at 0.2 m/s; l_c = 15.65 m
+    /// with the FE ice): 0.8 m over the core (to 0.05 + 16 + l_c ahead, to B/2 + l_c/2 across),
+    /// then each element at most `growth` times its neighbour (1.1 x the stretch of the graded
+    /// part, under 1.06), none above the cap 2 h = 2.08 m, and the sheet ends at its extent.
+    /// With growth 1 the mesh is the uniform one.
+    #[test]
+    fn sheet_is_uniform_in_its_core_and_graded_outside() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/uikku_level_ice/301.toml");
+        let graded = crate::case::load(Some(&path), &[]).unwrap().case;
+        let lc = characteristic_length(&graded);
+        let breadth = 21.0;
+        let (length, width) = sheet_extent(&graded, breadth);
+        let setup = build(&graded, None).unwrap();
+        let coords = &setup.model.mesh.coords;
+        let (xs, ys) = (lines_along(coords, 0), lines_along(coords, 1));
+        assert!((xs[xs.len() - 1] - length).abs() < 1e-6 && (ys[ys.len() - 1] - 0.5 * width).abs() < 1e-6 && (ys[0] + 0.5 * width).abs() < 1e-6);
+        for (lines, core) in [(&xs, 0.05 + 0.2 * 80.0 + lc), (&ys, 0.5 * breadth + 0.5 * lc)] {
+            let sizes: Vec<(f64, f64)> = lines.windows(2).map(|w| (w[0], w[1] - w[0])).collect();
+            for &(at, a) in &sizes {
+                if at.abs() < core - 0.8 {
+                    assert!((a - 0.8).abs() < 1e-6, "element of {a} m at {at} m inside the core");
+                }
+                assert!(a < 2.08 * 1.06, "element of {a} m at {at} m above the cap");
+            }
+            for w in sizes.windows(2) {
+                let ratio = (w[1].1 / w[0].1).max(w[0].1 / w[1].1);
+                assert!(ratio < 1.1 * 1.06, "sizes {} and {} m at {} m", w[0].1, w[1].1, w[1].0);
+            }
+            assert!(sizes.iter().any(|&(_, a)| a > 1.9), "no graded part");
+        }
+        let uniform = crate::case::load(Some(&path), &["fe.sheet.growth=1".to_string()]).unwrap().case;
+        let n_uniform = build(&uniform, None).unwrap().model.mesh.hexes.len();
+        // 59 x 104 x 2 uniform; the graded sheet has 51 x 76 x 2 (1.58 times fewer).
+        assert_eq!(n_uniform, 59 * 104 * 2);
+        assert_eq!(setup.model.mesh.hexes.len(), 51 * 76 * 2);
     }
 }
