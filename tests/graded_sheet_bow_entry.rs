@@ -1,0 +1,87 @@
+//! The graded ice sheet of the `ship` scenario (`fe.sheet.growth`, docs/fe-model.md "Grading")
+//! against the uniform one, on the bow entry of the CI-sized hull of ship_level_ice_small.rs
+//! (1:5 parametric Uikku, L 30 m, B 4.2 m, towed at 1 m/s for 0.6 s into 0.5 m level ice,
+//! 0.5 m bricks, 2 layers, seed 002 Table 3 ice).
+//!
+//! The sheet is 20 m x 24 m, about two characteristic lengths (l_c = 9.0 m) each way, so that
+//! both directions have a graded part: the core reaches bow_gap + v T + l_c = 9.65 m along x and
+//! B/2 + l_c/2 = 6.6 m across; outside it the bricks grow by 1.1 up to the cap 2 h = 1.0 m.
+//! Reference: the same run on the uniform sheet (`fe.sheet.growth = 1`). Tolerance on the mean
+//! resistance over the steady window: 5 %, the change seed 002 accepted between its 0.8 m and
+//! 0.7 m meshes (its mesh check): grading must not move the result by more than a mesh
+//! refinement may.
+//! Measured (2026-12-17): uniform 3,840 bricks, 4.557e5 N; graded 2,688 bricks, 4.699e5 N
+//! (+3.1 %; 0.1 s bins +0 % up to 0.3 s, then +3.6, 0, +6.1 %); growth 1.05 gives about half of
+//! it. Grading only along x (a 13.2 m wide sheet, uniform across) changes the bins by under
+//! 0.5 %: the difference comes from the lateral grading, which in this small sheet starts
+//! l_c/2 = 4.5 m from the hull's side. On test 301 at 0.8 m (0.2 m/s, 1-2 s) the change was
+//! -0.9 % (docs/fe-model.md "Grading").
+
+use shipice::case::load_str;
+use shipice::hull::{generate, write_obj, HullParticulars, HullResolution};
+
+fn run(hull_file: &std::path::Path, growth: f64) -> serde_json::Value {
+    let text = format!(
+        r#"mode = "fe"
+[ice]
+thickness = 0.5
+flexural_strength = 540e3
+[ship]
+speed = 1.0
+hull_file = "{}"
+draught = 1.9
+[fe]
+scenario = "ship"
+element_size = 0.5
+layers = 2
+max_energy_error = 0.10
+[fe.hourglass]
+form = "physical"
+[fe.sheet]
+length = 20.0
+width = 24.0
+growth = {growth}
+[run]
+end_time = 0.6
+output_interval = 10.0
+history_interval = 0.001
+threads = 2
+"#,
+        hull_file.display()
+    );
+    let loaded = load_str(&text, "graded_sheet_bow_entry.toml", &[]).expect("the case loads");
+    let out = std::env::temp_dir().join(format!("shipice_graded_sheet_{}_{growth}", std::process::id()));
+    let summary = shipice::fe::run::run(&loaded, &out, false).expect("the run completes");
+    let _ = std::fs::remove_dir_all(&out);
+    summary
+}
+
+#[test]
+fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
+    let dir = std::env::temp_dir().join(format!("shipice_graded_sheet_hull_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let hull_file = dir.join("hull.obj");
+    let particulars = HullParticulars::new(30.0, 4.2, 1.9, 30.0, 21.0, 0.72, 0.25);
+    let surface = generate(&particulars, HullResolution { stations: 48, points_per_section: 16 }).unwrap();
+    write_obj(&surface, &hull_file).unwrap();
+    let uniform = run(&hull_file, 1.0);
+    let graded = run(&hull_file, 1.1);
+    let _ = std::fs::remove_dir_all(&dir);
+
+    let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));
+    let elements = |s: &serde_json::Value| s["elements"].as_u64().unwrap();
+    let (r_u, r_g) = (get(&uniform, "ice_resistance_mean_N"), get(&graded, "ice_resistance_mean_N"));
+    eprintln!(
+        "uniform: {} bricks, R {r_u:.4e} N, {} s; graded: {} bricks, R {r_g:.4e} N ({:+.2} %), {} s",
+        elements(&uniform),
+        get(&uniform, "wall_time_s"),
+        elements(&graded),
+        (r_g / r_u - 1.0) * 100.0,
+        get(&graded, "wall_time_s"),
+    );
+    // 40 x 48 x 2 uniform; the graded sheet must be coarser in both directions.
+    assert_eq!(elements(&uniform), 40 * 48 * 2);
+    assert!(elements(&graded) < 40 * 48 * 2 * 3 / 4, "graded sheet of {} bricks", elements(&graded));
+    assert!(r_u > 0.0, "no resistance on the uniform sheet");
+    assert!((r_g / r_u - 1.0).abs() < 0.05, "graded {r_g:.4e} N vs uniform {r_u:.4e} N");
+}
