@@ -3,19 +3,19 @@
 //! (1:5 parametric Uikku, L 30 m, B 4.2 m, towed at 1 m/s for 0.6 s into 0.5 m level ice,
 //! 0.5 m bricks, 2 layers, seed 002 Table 3 ice).
 //!
-//! The sheet is 20 m x 24 m, about two characteristic lengths (l_c = 9.0 m) each way, so that
-//! both directions have a graded part: the core reaches bow_gap + v T + l_c = 9.65 m along x and
-//! B/2 + l_c/2 = 6.6 m across; outside it the bricks grow by 1.1 up to the cap 2 h = 1.0 m.
-//! Reference: the same run on the uniform sheet (`fe.sheet.growth = 1`). Tolerance on the mean
-//! resistance over the steady window: 5 %, the change seed 002 accepted between its 0.8 m and
-//! 0.7 m meshes (its mesh check): grading must not move the result by more than a mesh
-//! refinement may.
-//! Measured (2026-12-17): uniform 3,840 bricks, 4.557e5 N; graded 2,688 bricks, 4.699e5 N
-//! (+3.1 %; 0.1 s bins +0 % up to 0.3 s, then +3.6, 0, +6.1 %); growth 1.05 gives about half of
-//! it. Grading only along x (a 13.2 m wide sheet, uniform across) changes the bins by under
-//! 0.5 %: the difference comes from the lateral grading, which in this small sheet starts
-//! l_c/2 = 4.5 m from the hull's side. On test 301 at 0.8 m (0.2 m/s, 1-2 s) the change was
-//! -0.9 % (docs/fe-model.md "Grading").
+//! The sheet is 20 m x 36 m (l_c = 9.0 m): across, B + 3.5 l_c, near the default extent
+//! B + 4 l_c; along x about two l_c, so that both directions have a graded part: the core
+//! reaches bow_gap + v T + l_c = 9.65 m along x and B/2 + l_c/2 = 6.6 m across; outside it the
+//! bricks grow by 1.1 up to the cap 2 h = 1.0 m. Reference: the same run on the uniform sheet
+//! (`fe.sheet.growth = 1`). Tolerance on the mean resistance over the steady window: 5 %, the
+//! change seed 002 accepted between its 0.8 m and 0.7 m meshes (its mesh check): grading must
+//! not move the result by more than a mesh refinement may.
+//! Measured (2026-12-17): uniform 5,760 bricks, 4.272e5 N; graded 3,456 bricks, 4.283e5 N
+//! (+0.26 %; 0.1 s bins within 0.6 %); with a core of l_c beyond the hull's sides +0.13 %. On a
+//! 24 m wide sheet, its fixed sides 1.1 l_c from the hull's, the graded sheet gave +3.1 % (0.1 s
+//! bins up to +6 %; grading along x alone under 0.5 %): coarse bricks between the core and
+//! near fixed sides stiffen the sheet, so keep the default width when grading. On test 301 at
+//! 0.8 m (0.2 m/s, 1-2 s) the change was -0.9 % (docs/fe-model.md "Grading").
 
 use shipice::case::load_str;
 use shipice::hull::{generate, write_obj, HullParticulars, HullResolution};
@@ -39,7 +39,7 @@ max_energy_error = 0.10
 form = "physical"
 [fe.sheet]
 length = 20.0
-width = 24.0
+width = 36.0
 growth = {growth}
 [run]
 end_time = 0.6
@@ -79,9 +79,9 @@ fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
         (r_g / r_u - 1.0) * 100.0,
         get(&graded, "wall_time_s"),
     );
-    // 40 x 48 x 2 uniform; the graded sheet must be coarser in both directions.
-    assert_eq!(elements(&uniform), 40 * 48 * 2);
-    assert!(elements(&graded) < 40 * 48 * 2 * 3 / 4, "graded sheet of {} bricks", elements(&graded));
+    // 40 x 72 x 2 uniform; the graded sheet must be coarser in both directions.
+    assert_eq!(elements(&uniform), 40 * 72 * 2);
+    assert!(elements(&graded) < 40 * 72 * 2 * 3 / 4, "graded sheet of {} bricks", elements(&graded));
     assert!(r_u > 0.0, "no resistance on the uniform sheet");
     assert!((r_g / r_u - 1.0).abs() < 0.05, "graded {r_g:.4e} N vs uniform {r_u:.4e} N");
 }
