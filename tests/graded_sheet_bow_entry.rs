@@ -17,8 +17,10 @@
 //! near fixed sides stiffen the sheet, so keep the default width when grading. On test 301 at
 //! 0.8 m (0.2 m/s, 1-2 s) the change was -0.9 % (docs/fe-model.md "Grading").
 
-use shipice::case::load_str;
-use shipice::hull::{generate, write_obj, HullParticulars, HullResolution};
+#[path = "common/small_hull.rs"]
+mod small_hull;
+
+use small_hull::{run_case, write_hull};
 
 fn run(hull_file: &std::path::Path, growth: f64) -> serde_json::Value {
     let text = format!(
@@ -49,21 +51,13 @@ threads = 2
 "#,
         hull_file.display()
     );
-    let loaded = load_str(&text, "graded_sheet_bow_entry.toml", &[]).expect("the case loads");
-    let out = std::env::temp_dir().join(format!("shipice_graded_sheet_{}_{growth}", std::process::id()));
-    let summary = shipice::fe::run::run(&loaded, &out, false).expect("the run completes");
-    let _ = std::fs::remove_dir_all(&out);
-    summary
+    run_case(&text, "graded_sheet_bow_entry.toml", &format!("graded_sheet_{growth}"))
 }
 
 #[test]
 fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
     let dir = std::env::temp_dir().join(format!("shipice_graded_sheet_hull_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let hull_file = dir.join("hull.obj");
-    let particulars = HullParticulars::new(30.0, 4.2, 1.9, 30.0, 21.0, 0.72, 0.25);
-    let surface = generate(&particulars, HullResolution { stations: 48, points_per_section: 16 }).unwrap();
-    write_obj(&surface, &hull_file).unwrap();
+    let hull_file = write_hull(&dir);
     let uniform = run(&hull_file, 1.0);
     let graded = run(&hull_file, 1.1);
     let _ = std::fs::remove_dir_all(&dir);

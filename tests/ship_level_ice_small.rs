@@ -27,16 +27,14 @@
 //!   sheet resists less than without, the energy balance holds within 1 % (the watchdog's limit
 //!   here is 10 %), and 1 and 2 threads give the same run.
 
-use shipice::case::load_str;
+#[path = "common/small_hull.rs"]
+mod small_hull;
+
 use shipice::empirical::{lindqvist, LindqvistInput};
-use shipice::hull::{generate, write_obj, HullParticulars, HullResolution};
+use small_hull::{particulars as hull, run_case, write_hull};
 
 const SPEED: f64 = 1.0;
 const THICKNESS: f64 = 0.5;
-
-fn hull() -> HullParticulars {
-    HullParticulars::new(30.0, 4.2, 1.9, 30.0, 21.0, 0.72, 0.25)
-}
 
 fn run(hull_file: &std::path::Path, threads: usize, tensile_failure: &str) -> serde_json::Value {
     let text = format!(
@@ -68,20 +66,13 @@ threads = {threads}
 "#,
         hull_file.display()
     );
-    let loaded = load_str(&text, "ship_level_ice_small.toml", &[]).expect("the case loads");
-    let out = std::env::temp_dir().join(format!("shipice_ship_level_ice_small_{}_{threads}_{tensile_failure}", std::process::id()));
-    let summary = shipice::fe::run::run(&loaded, &out, false).expect("the run completes");
-    let _ = std::fs::remove_dir_all(&out);
-    summary
+    run_case(&text, "ship_level_ice_small.toml", &format!("ship_level_ice_small_{threads}_{tensile_failure}"))
 }
 
 #[test]
 fn small_hull_in_level_ice_resists_boundedly_and_repeatably() {
     let dir = std::env::temp_dir().join(format!("shipice_small_hull_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let hull_file = dir.join("hull.obj");
-    let surface = generate(&hull(), HullResolution { stations: 48, points_per_section: 16 }).unwrap();
-    write_obj(&surface, &hull_file).unwrap();
+    let hull_file = write_hull(&dir);
 
     let one = run(&hull_file, 1, "none");
     let two = run(&hull_file, 2, "none");
