@@ -491,7 +491,7 @@ pub struct SheetScenario {
     pub far_edges: FarEdges,
     /// Ratio of successive in-plane element sizes outside the refined core (the hull's path
     /// widened by l_c / 2 on each side, and l_c ahead of the final stem position); 1 = uniform
-    /// (`fe::scenario::sheet_lines`, docs/fe-model.md "Ship in ice").
+    /// (`fe::scenario::Grading`, docs/fe-model.md "Ship in ice").
     pub growth: f64,
     /// Largest in-plane element size of the graded part, m; `None` = twice the ice thickness
     /// (the cap verified on the floating plate, tests/hertz_floating_plate.rs). No grading where
