@@ -174,8 +174,13 @@ pub fn block(origin: [f64; 3], size: [f64; 3], n: [usize; 3]) -> Result<Mesh, Me
     if n.iter().any(|&k| k == 0) || size.iter().any(|&s| !(s > 0.0)) {
         return Err(MeshError(format!("block mesh needs positive sizes and counts, got size {size:?}, n {n:?}")));
     }
-    let lines: [Vec<f64>; 3] = std::array::from_fn(|a| (0..=n[a]).map(|i| origin[a] + size[a] * i as f64 / n[a] as f64).collect());
+    let lines: [Vec<f64>; 3] = std::array::from_fn(|a| uniform_lines(origin[a], size[a], n[a]));
     block_on_lines(&lines[0], &lines[1], &lines[2])
+}
+
+/// Node lines of `n` equal elements over [start, start + size].
+pub fn uniform_lines(start: f64, size: f64, n: usize) -> Vec<f64> {
+    (0..=n).map(|i| start + size * i as f64 / n as f64).collect()
 }
 
 /// A structured brick mesh on the node lines `xs`, `ys`, `zs` (each increasing, at least two),

@@ -21,7 +21,7 @@ use crate::case::{Case, TensileFailure, Erosion, FarEdges, HourglassForm as Case
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::{Elastic, ElasticPlasticFailure, TensileResponse};
-use crate::fe::mesh::{block_on_lines, block, voxel_cone, Mesh, MeshError, VoxelGrid};
+use crate::fe::mesh::{block, block_on_lines, uniform_lines, voxel_cone, Mesh, MeshError, VoxelGrid};
 use crate::fe::hex8::Vec3;
 use crate::fe::rigid::RigidBody;
 use crate::fe::self_contact::SelfContactParams;
@@ -86,11 +86,6 @@ pub fn kernel(case: &Case) -> KernelParams {
 
 fn divisions(length: f64, element_size: f64) -> usize {
     ((length / element_size).round() as usize).max(1)
-}
-
-/// `n` equal elements over [start, start + size], with the node coordinates of `mesh::block`.
-fn uniform_lines(start: f64, size: f64, n: usize) -> Vec<f64> {
-    (0..=n).map(|i| start + size * i as f64 / n as f64).collect()
 }
 
 /// In-plane sizes of the ship scenario's sheet: `fe.element_size` in a core, growing
