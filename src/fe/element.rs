@@ -178,19 +178,33 @@ pub fn step<M: Material>(
         return (f64::INFINITY, Event::Failed);
     }
 
-    // Internal force on node I: -sigma_eff . dV/dx_I, sigma_eff = s - (p + q) I.
+    // Hourglass resultants R_a of the four modes, then the nodal forces
+    //   f_I = -sigma_eff . dV/dx_I - sum_a R_a gamma_aI,  sigma_eff = s - (p + q) I,
+    // with gamma_aI = Gamma_aI - (h_a . dV/dx_I) / V (`ModeShapes`) split so that the
+    // gradient part joins the stress: f_I = -(sigma_eff - M) . dV/dx_I - sum_a R_a Gamma_aI,
+    // M = sum_a R_a (x) h_a / V.
+    let hourglass_energy = st.hourglass_energy;
+    let shapes = ModeShapes::new(x, v, &l);
+    let (resultants, fibre_tension) = hourglass(mat, p, &shapes, &jac, vol, rho, c, dt, [wx, wy, wz], st);
     let ptot = st.mp.pressure + q;
-    let sig = [s[0] - ptot, s[1] - ptot, s[2] - ptot, s[3], s[4], s[5]];
+    let mut a = [[s[0] - ptot, s[3], s[5]], [s[3], s[1] - ptot, s[4]], [s[5], s[4], s[2] - ptot]];
+    for (r, h) in resultants.iter().zip(&shapes.h) {
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] -= r[i] * h[j] * inv_v;
+            }
+        }
+    }
     for k in 0..8 {
         let g = grad[k];
-        force[k] = [
-            -(sig[0] * g[0] + sig[3] * g[1] + sig[5] * g[2]),
-            -(sig[3] * g[0] + sig[1] * g[1] + sig[4] * g[2]),
-            -(sig[5] * g[0] + sig[4] * g[1] + sig[2] * g[2]),
-        ];
+        let mut f: Vec3 = std::array::from_fn(|i| -(a[i][0] * g[0] + a[i][1] * g[1] + a[i][2] * g[2]));
+        for (r, gam) in resultants.iter().zip(&GAMMA) {
+            for i in 0..3 {
+                f[i] -= r[i] * gam[k];
+            }
+        }
+        force[k] = f;
     }
-    let hourglass_energy = st.hourglass_energy;
-    let fibre_tension = hourglass(mat, p, x, v, &grad, &jac, inv_v, vol, rho, c, dt, [wx, wy, wz], st, force);
     if st.mp.failed || st.mp.cracked() || !mat.tensile_strength().is_finite() {
         return (dt_element, if failed_now { Event::Failed } else { Event::None });
     }
@@ -258,45 +272,72 @@ fn jaumann_rotate(s: &Sym, wx: f64, wy: f64, wz: f64) -> Sym {
     ]
 }
 
-/// Flanagan-Belytschko hourglass forces, added to `force`; hourglass work goes to
-/// `st.hourglass_energy`. Returns the principal direction where the physical form finds the
-/// brick's extreme-fibre stress at the tensile strength (`corner_tension`).
+/// The element's four hourglass modes (Flanagan & Belytschko 1981): h_a = sum_k x_k Gamma_ak
+/// and the mode rates q_a = sum_k v_k gamma_ak of the orthogonalised vectors
+/// gamma_ak = Gamma_ak - (h_a . dV/dx_k) / V, evaluated as q_a = sum_k v_k Gamma_ak - L h_a
+/// (L = (1/V) sum_k v_k (x) dV/dx_k, the velocity gradient), so that gamma itself is never
+/// formed.
+struct ModeShapes {
+    h: [Vec3; 4],
+    rate: [Vec3; 4],
+}
+
+impl ModeShapes {
+    #[inline(always)]
+    fn new(x: &[Vec3; 8], v: &[Vec3; 8], l: &[[f64; 3]; 3]) -> Self {
+        let mut h = [[0.0; 3]; 4];
+        let mut rate = [[0.0; 3]; 4];
+        for (mode, gam) in GAMMA.iter().enumerate() {
+            for k in 0..8 {
+                for i in 0..3 {
+                    h[mode][i] += x[k][i] * gam[k];
+                    rate[mode][i] += v[k][i] * gam[k];
+                }
+            }
+            let lh: Vec3 = std::array::from_fn(|i| hex8::dot(l[i], h[mode]));
+            rate[mode] = hex8::sub(rate[mode], lh);
+        }
+        ModeShapes { h, rate }
+    }
+}
+
+/// Flanagan-Belytschko hourglass resultants R_a of the four modes (the force on node k is
+/// -sum_a R_a gamma_ak); hourglass work goes to `st.hourglass_energy`. Also returns the
+/// principal direction where the physical form finds the brick's extreme-fibre stress at the
+/// tensile strength (`corner_tension`).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn hourglass<M: Material>(
     mat: &M,
     p: &KernelParams,
-    x: &[Vec3; 8],
-    v: &[Vec3; 8],
-    grad: &[Vec3; 8],
+    shapes: &ModeShapes,
     jac: &[Vec3; 3],
-    inv_v: f64,
     vol: f64,
     rho: f64,
     c: f64,
     dt: f64,
     spin: Vec3,
     st: &mut ElementState,
-    force: &mut [Vec3; 8],
-) -> Option<Vec3> {
+) -> ([Vec3; 4], Option<Vec3>) {
     // A cracked brick loses the bending stiffness the physical form gives it (the crack is a
     // hinge); its hourglass modes are then only damped, with the viscous form at Q_H (LS-DYNA's
     // default 0.1). Measured: keeping the physical stiffness along the crack instead let a
     // crack front run through the whole Uikku sheet within 0.4 s (docs/fe-model.md).
     if p.hourglass == HourglassForm::Physical && !st.mp.cracked() {
-        return physical_hourglass(mat, x, v, grad, jac, inv_v, dt, st, force);
+        return physical_hourglass(mat, shapes, jac, vol, dt, st);
     }
+    let mut resultants = [[0.0; 3]; 4];
     if p.hourglass_coefficient == 0.0 {
-        return None;
+        return (resultants, None);
     }
     // FB's length scale V^(1/3) (computed here: the physical form does not need it).
     let l_q = vol.cbrt();
     let viscous = 0.25 * p.hourglass_coefficient * rho * l_q * l_q * c;
     let stiffness = 0.038 * p.hourglass_coefficient * mat.wave_modulus(&st.mp) * l_q;
     let mut power = 0.0;
-    for (mode, gam) in GAMMA.iter().enumerate() {
-        let (gamma, rate) = mode_rate(gam, x, v, grad, inv_v);
-        let resultant = match p.hourglass {
+    for (mode, resultant) in resultants.iter_mut().enumerate() {
+        let rate = shapes.rate[mode];
+        *resultant = match p.hourglass {
             HourglassForm::Viscous | HourglassForm::Physical => {
                 // The work uses the mean of the last and the new resultant (kept in
                 // `hourglass_force`): at the 2 dt ringing of a hourglass mode the two nearly
@@ -317,35 +358,10 @@ fn hourglass<M: Material>(
                 *q
             }
         };
-        power += hex8::dot(resultant, rate);
-        for k in 0..8 {
-            for i in 0..3 {
-                force[k][i] -= resultant[i] * gamma[k];
-            }
-        }
+        power += hex8::dot(*resultant, rate);
     }
     st.hourglass_energy += power * dt;
-    None
-}
-
-/// Flanagan-Belytschko vectors gamma_k = Gamma_k - (sum_j x_j Gamma_j) . b_k / V of one mode
-/// and the mode's hourglass rate q = sum_k v_k gamma_k.
-#[inline(always)]
-fn mode_rate(gam: &[f64; 8], x: &[Vec3; 8], v: &[Vec3; 8], grad: &[Vec3; 8], inv_v: f64) -> ([f64; 8], Vec3) {
-    let mut h = [0.0; 3];
-    for k in 0..8 {
-        for i in 0..3 {
-            h[i] += x[k][i] * gam[k];
-        }
-    }
-    let gamma: [f64; 8] = std::array::from_fn(|k| gam[k] - hex8::dot(h, grad[k]) * inv_v);
-    let mut rate = [0.0; 3];
-    for k in 0..8 {
-        for i in 0..3 {
-            rate[i] += v[k][i] * gamma[k];
-        }
-    }
-    (gamma, rate)
+    (resultants, None)
 }
 
 /// Stiffness k_(alpha, i) of hourglass mode alpha for the displacement along local axis i
@@ -380,22 +396,12 @@ fn physical_stiffness(e_plate: f64, g: f64, vol: f64, a: [f64; 3]) -> [[f64; 3];
 
 /// Physical hourglass stabilisation: local hourglass displacements, stored in the element's
 /// co-rotational frame (orthonormalised centre Jacobian), times `physical_stiffness`. Returns
-/// `corner_tension` of the new hourglass displacements.
-#[allow(clippy::too_many_arguments)]
+/// the resultants and `corner_tension` of the new hourglass displacements.
 #[inline(always)]
-fn physical_hourglass<M: Material>(
-    mat: &M,
-    x: &[Vec3; 8],
-    v: &[Vec3; 8],
-    grad: &[Vec3; 8],
-    jac: &[Vec3; 3],
-    inv_v: f64,
-    dt: f64,
-    st: &mut ElementState,
-    force: &mut [Vec3; 8],
-) -> Option<Vec3> {
+fn physical_hourglass<M: Material>(mat: &M, shapes: &ModeShapes, jac: &[Vec3; 3], vol: f64, dt: f64, st: &mut ElementState) -> ([Vec3; 4], Option<Vec3>) {
+    let mut resultants = [[0.0; 3]; 4];
     if st.mp.failed {
-        return None;
+        return (resultants, None);
     }
     // Co-rotational frame from the centre Jacobian columns and the edge lengths.
     let a = hex8::edge_lengths(jac);
@@ -409,29 +415,24 @@ fn physical_hourglass<M: Material>(
     let e = 9.0 * kb * g / (3.0 * kb + g);
     let nu = (3.0 * kb - 2.0 * g) / (6.0 * kb + 2.0 * g);
     let e_plate = e / (1.0 - nu * nu);
-    let stiffness = physical_stiffness(e_plate, g, 1.0 / inv_v, a);
+    let stiffness = physical_stiffness(e_plate, g, vol, a);
     let mut power = 0.0;
-    for (mode, gam) in GAMMA.iter().enumerate() {
-        let (gamma, rate) = mode_rate(gam, x, v, grad, inv_v);
-        let local_rate = frame.map(|e| hex8::dot(e, rate));
+    for (mode, resultant) in resultants.iter_mut().enumerate() {
+        let local_rate = frame.map(|e| hex8::dot(e, shapes.rate[mode]));
         let q = &mut st.hourglass_force[mode];
         let old = *q;
         *q = [0, 1, 2].map(|i| old[i] + dt * local_rate[i]);
         let local_force = [0, 1, 2].map(|i| stiffness[mode][i] * q[i]);
         power += (0..3).map(|i| stiffness[mode][i] * 0.5 * (old[i] + q[i]) * local_rate[i]).sum::<f64>();
-        let resultant = [0, 1, 2].map(|i| (0..3).map(|m| frame[m][i] * local_force[m]).sum::<f64>());
-        for k in 0..8 {
-            for i in 0..3 {
-                force[k][i] -= resultant[i] * gamma[k];
-            }
-        }
+        *resultant = [0, 1, 2].map(|i| (0..3).map(|m| frame[m][i] * local_force[m]).sum::<f64>());
     }
     st.hourglass_energy += power * dt;
     let strength = mat.tensile_strength();
     if !strength.is_finite() {
-        return None;
+        return (resultants, None);
     }
-    corner_tension(&st.mp, &st.hourglass_force, frame, a, e_plate, strength)
+    let tension = corner_tension(&st.mp, &st.hourglass_force, frame, a, e_plate, strength);
+    (resultants, tension)
 }
 
 /// Largest principal stress at the brick's 8 corners, where its extreme fibres are: the centre
