@@ -293,41 +293,55 @@ pub fn hull_surface(ship: &crate::case::Ship, hull_path: Option<&Path>) -> Resul
     surface.map_err(|e| MeshError(format!("hull: {e}")))
 }
 
-/// The foremost x of a closed surface within the band z_lo <= z <= z_hi and outside the open
-/// channel, |y| >= y_min: each triangle clipped (Sutherland-Hodgman) to the half-spaces of
-/// that region, once for each side of the channel; a linear function's maximum over a convex
-/// polygon is at one of its corners.
-pub fn foremost_x_in_band(surface: &crate::hull::TriSurface, z_lo: f64, z_hi: f64, y_min: f64) -> Option<f64> {
-    // Keep the part of `poly` where sign * p[axis] >= sign * bound.
-    fn clip(poly: Vec<Vec3>, axis: usize, sign: f64, bound: f64) -> Vec<Vec3> {
-        let inside = |p: &Vec3| sign * p[axis] >= sign * bound;
-        let mut out = Vec::with_capacity(poly.len() + 2);
-        for k in 0..poly.len() {
-            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
-            if inside(&a) {
-                out.push(a);
-            }
-            if inside(&a) != inside(&b) {
-                let s = (bound - a[axis]) / (b[axis] - a[axis]);
-                out.push(std::array::from_fn(|d| a[d] + s * (b[d] - a[d])));
-            }
+/// The part of the convex polygon `poly` where sign * p[axis] >= sign * bound
+/// (Sutherland-Hodgman, one half-space).
+fn clip(poly: Vec<Vec3>, axis: usize, sign: f64, bound: f64) -> Vec<Vec3> {
+    let inside = |p: &Vec3| sign * p[axis] >= sign * bound;
+    let mut out = Vec::with_capacity(poly.len() + 2);
+    for k in 0..poly.len() {
+        let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+        if inside(&a) {
+            out.push(a);
         }
-        out
+        if inside(&a) != inside(&b) {
+            let s = (bound - a[axis]) / (b[axis] - a[axis]);
+            out.push(std::array::from_fn(|d| a[d] + s * (b[d] - a[d])));
+        }
     }
+    out
+}
+
+/// The corners of every triangle of `surface` clipped to the half-spaces (axis, sign, bound):
+/// a convex function's maximum over the clipped surface is at one of them.
+fn clipped_corners(surface: &crate::hull::TriSurface, half_spaces: &[(usize, f64, f64)]) -> Vec<Vec3> {
     let v = surface.vertices();
-    let mut best: Option<f64> = None;
+    let mut corners = Vec::new();
     for t in surface.triangles() {
-        for side in [1.0, -1.0] {
-            let mut poly: Vec<Vec3> = t.iter().map(|&i| v[i as usize]).collect();
-            for (axis, sign, bound) in [(2, 1.0, z_lo), (2, -1.0, z_hi), (1, side, side * y_min)] {
-                poly = clip(poly, axis, sign, bound);
-            }
-            for p in &poly {
-                best = Some(best.map_or(p[0], |m| m.max(p[0])));
-            }
+        let mut poly: Vec<Vec3> = t.iter().map(|&i| v[i as usize]).collect();
+        for &(axis, sign, bound) in half_spaces {
+            poly = clip(poly, axis, sign, bound);
         }
+        corners.extend(poly);
     }
-    best
+    corners
+}
+
+/// The foremost x of a closed surface within the band z_lo <= z <= z_hi and outside the open
+/// channel, |y| >= y_min (each side of the channel clipped in turn).
+pub fn foremost_x_in_band(surface: &crate::hull::TriSurface, z_lo: f64, z_hi: f64, y_min: f64) -> Option<f64> {
+    [1.0, -1.0]
+        .iter()
+        .flat_map(|&side| clipped_corners(surface, &[(2, 1.0, z_lo), (2, -1.0, z_hi), (1, side, side * y_min)]))
+        .map(|p| p[0])
+        .reduce(f64::max)
+}
+
+/// The largest half-breadth |y| of the hull over the part the ice can reach in a run: forward
+/// of `x_from` (the foremost point less the stem's travel into the ice) and below `z_top` (the
+/// ice's top surface), in the hull's frame. A bow that enters the ice by less than its length
+/// meets only this much of the breadth.
+pub fn swept_half_breadth(surface: &crate::hull::TriSurface, x_from: f64, z_top: f64) -> f64 {
+    clipped_corners(surface, &[(0, 1.0, x_from), (2, -1.0, z_top)]).iter().map(|p| p[1].abs()).fold(0.0, f64::max)
 }
 
 /// x of the fore shoulder: the foremost vertex at the full half-breadth (|y| within 1e-3 of its
@@ -368,13 +382,20 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
             "ice sheet: width {width:.2} m leaves {side:.2} m of ice beside the {channel:.2} m channel, less than one element ({es} m)"
         )));
     }
+    // World z -> hull frame: the keel (lowest point) sits ship.draught below the water level.
+    let draught = case.ship.draught_or_design();
+    let to_hull = draught + lo[2] - case.water.level;
+    let fore = foremost_x_in_band(&surface, z_bottom + to_hull, z_bottom + h + to_hull, 0.5 * channel)
+        .ok_or_else(|| MeshError(format!("hull: no part of the hull meets the ice (ship.draught = {draught}, channel {channel:.2} m wide)")))?;
     let grading = Grading::of(case);
     let lc = characteristic_length(case);
-    let xs = grading.lines(0.0, length, case.fe.sheet.bow_gap + case.ship.speed * case.run.end_time + lc);
+    let travel = case.ship.speed * case.run.end_time;
+    let xs = grading.lines(0.0, length, case.fe.sheet.bow_gap + travel + lc);
     let zs = uniform_lines(z_bottom, h, case.fe.layers);
-    // The refined core across the track: the hull's breadth and l_c / 2 beyond each side, where
-    // the shoulders' breaking arcs (radius about l_c / 2, models.md section 2) reach.
-    let y_core = 0.5 * breadth + 0.5 * lc;
+    // The refined core across the track: the breadth of the hull that enters the ice (with one
+    // element of margin) and l_c / 2 beyond each side, where the breaking arcs (radius about
+    // l_c / 2, models.md section 2) reach.
+    let y_core = swept_half_breadth(&surface, fore - travel - es, z_bottom + h + to_hull) + 0.5 * lc;
     let mut mesh = if channel == 0.0 {
         // An even count puts a node line on y = 0, the stem's plane, where the bow meets the ice
         // first: with an odd one (105 across at 0.8 m) the stem met the ice face between two
@@ -401,11 +422,6 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
         mesh.node_sets.insert("far_edges".into(), edges.clone());
         velocity_bcs.push(VelocityBc { name: "far_edges".into(), nodes: edges, components: [true, true, false], velocity: [0.0; 3], ramp_time: 0.0 });
     }
-    // World z -> hull frame: the keel (lowest point) sits ship.draught below the water level.
-    let draught = case.ship.draught_or_design();
-    let to_hull = draught + lo[2] - case.water.level;
-    let fore = foremost_x_in_band(&surface, z_bottom + to_hull, z_bottom + h + to_hull, 0.5 * channel)
-        .ok_or_else(|| MeshError(format!("hull: no part of the hull meets the ice (ship.draught = {draught}, channel {channel:.2} m wide)")))?;
     let position = [-case.fe.sheet.bow_gap - fore, 0.0, -to_hull];
     let mut hull = RigidBody::from_surface(HULL, &surface, position).map_err(|e| MeshError(e.to_string()))?;
     hull.velocity = [case.ship.speed, 0.0, 0.0];
@@ -470,7 +486,9 @@ mod tests {
     }
 
     /// The graded sheet of test 301 (1.04 m ice, 0.8 m elements, 80 s at 0.2 m/s; l_c = 15.65 m
-    /// with the FE ice): 0.8 m over the core (to 0.05 + 16 + l_c ahead, to B/2 + l_c/2 across),
+    /// with the FE ice): 0.8 m over the core (to 0.05 + 16 + l_c ahead; across, to l_c/2 beyond
+    /// the 5.3 m half-breadth of the bow's first 16.8 m, the vertices of meshes/uikku.stl forward
+    /// of x = 150 - 16.8 m and below the ice's top giving 5.29 m),
     /// then each element at most `growth` times its neighbour (1.1 x the stretch of the graded
     /// part, under 1.06), none above the cap 2 h = 2.08 m, and the sheet ends at its extent.
     /// With growth 1 the mesh is the uniform one.
@@ -485,7 +503,12 @@ mod tests {
         let coords = &setup.model.mesh.coords;
         let (xs, ys) = (lines_along(coords, 0), lines_along(coords, 1));
         assert!((xs[xs.len() - 1] - length).abs() < 1e-6 && (ys[ys.len() - 1] - 0.5 * width).abs() < 1e-6 && (ys[0] + 0.5 * width).abs() < 1e-6);
-        for (lines, core) in [(&xs, 0.05 + 0.2 * 80.0 + lc), (&ys, 0.5 * breadth + 0.5 * lc)] {
+        let surface = hull_surface(&graded.ship, None).unwrap();
+        let (lo, _) = surface.bounds();
+        let z_top = lo[2] + 9.5 + 1.04 * (1.0 - graded.ice_density_fe() / graded.water.density);
+        let swept = swept_half_breadth(&surface, 150.0 + lo[0] - 16.8, z_top);
+        assert!((5.2..5.6).contains(&swept), "swept half-breadth {swept} m");
+        for (lines, core) in [(&xs, 0.05 + 0.2 * 80.0 + lc), (&ys, swept + 0.5 * lc)] {
             let sizes: Vec<(f64, f64)> = lines.windows(2).map(|w| (w[0], w[1] - w[0])).collect();
             for &(at, a) in &sizes {
                 if at.abs() < core - 0.8 {
@@ -501,8 +524,8 @@ mod tests {
         }
         let uniform = crate::case::load(Some(&path), &["fe.sheet.growth=1".to_string()]).unwrap().case;
         let n_uniform = build(&uniform, None).unwrap().model.mesh.hexes.len();
-        // 59 x 104 x 2 uniform; the graded sheet has 51 x 76 x 2 (1.58 times fewer).
+        // 59 x 104 x 2 uniform; the graded sheet has 51 x 68 x 2 (1.77 times fewer).
         assert_eq!(n_uniform, 59 * 104 * 2);
-        assert_eq!(setup.model.mesh.hexes.len(), 51 * 76 * 2);
+        assert_eq!(setup.model.mesh.hexes.len(), 51 * 68 * 2);
     }
 }
