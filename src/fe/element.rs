@@ -4,7 +4,7 @@
 //! hourglass -> internal force. The kernel writes the 8 nodal forces of the element; the
 //! solver sums them at the nodes in a fixed order.
 
-use crate::fe::hex8::{self, Vec3, GAMMA};
+use crate::fe::hex8::{self, Vec3};
 use crate::fe::material::{contract, eigenvector, largest_eigenvalue, largest_eigenvalue_bound, principal_tension, Material, MaterialPoint, Sym, TensileOutcome};
 
 impl Default for KernelParams {
@@ -189,21 +189,17 @@ pub fn step<M: Material>(
     let ptot = st.mp.pressure + q;
     let mut a = [[s[0] - ptot, s[3], s[5]], [s[3], s[1] - ptot, s[4]], [s[5], s[4], s[2] - ptot]];
     for (r, h) in resultants.iter().zip(&shapes.h) {
+        let r = r.map(|c| c * inv_v);
         for i in 0..3 {
             for j in 0..3 {
-                a[i][j] -= r[i] * h[j] * inv_v;
+                a[i][j] -= r[i] * h[j];
             }
         }
     }
+    let spread = hex8::gamma_spread(&resultants);
     for k in 0..8 {
         let g = grad[k];
-        let mut f: Vec3 = std::array::from_fn(|i| -(a[i][0] * g[0] + a[i][1] * g[1] + a[i][2] * g[2]));
-        for (r, gam) in resultants.iter().zip(&GAMMA) {
-            for i in 0..3 {
-                f[i] -= r[i] * gam[k];
-            }
-        }
-        force[k] = f;
+        force[k] = std::array::from_fn(|i| -(a[i][0] * g[0] + a[i][1] * g[1] + a[i][2] * g[2]) - spread[k][i]);
     }
     if st.mp.failed || st.mp.cracked() || !mat.tensile_strength().is_finite() {
         return (dt_element, if failed_now { Event::Failed } else { Event::None });
@@ -285,18 +281,12 @@ struct ModeShapes {
 impl ModeShapes {
     #[inline(always)]
     fn new(x: &[Vec3; 8], v: &[Vec3; 8], l: &[[f64; 3]; 3]) -> Self {
-        let mut h = [[0.0; 3]; 4];
-        let mut rate = [[0.0; 3]; 4];
-        for (mode, gam) in GAMMA.iter().enumerate() {
-            for k in 0..8 {
-                for i in 0..3 {
-                    h[mode][i] += x[k][i] * gam[k];
-                    rate[mode][i] += v[k][i] * gam[k];
-                }
-            }
+        let h = hex8::gamma_sums(x);
+        let v_gamma = hex8::gamma_sums(v);
+        let rate = std::array::from_fn(|mode| {
             let lh: Vec3 = std::array::from_fn(|i| hex8::dot(l[i], h[mode]));
-            rate[mode] = hex8::sub(rate[mode], lh);
-        }
+            hex8::sub(v_gamma[mode], lh)
+        });
         ModeShapes { h, rate }
     }
 }
@@ -377,19 +367,16 @@ fn hourglass<M: Material>(
 /// - mode xi eta zeta on u_i: k = E' V / (144 a_i^2), its shears left out.
 fn physical_stiffness(e_plate: f64, g: f64, vol: f64, a: [f64; 3]) -> [[f64; 3]; 4] {
     let inv2 = a.map(|l| 1.0 / (l * l));
+    let (bend, twist) = (e_plate * vol / 48.0, g * vol / 48.0);
     let pairs = [(1, 2), (0, 2), (0, 1)];
     let mut k = [[0.0; 3]; 4];
     for (mode, &(j, l)) in pairs.iter().enumerate() {
         for i in 0..3 {
-            k[mode][i] = if i == j || i == l {
-                e_plate * vol * inv2[i] / 48.0
-            } else {
-                g * vol * inv2[j].min(inv2[l]) / 48.0
-            };
+            k[mode][i] = if i == j || i == l { bend * inv2[i] } else { twist * inv2[j].min(inv2[l]) };
         }
     }
     for i in 0..3 {
-        k[3][i] = e_plate * vol * inv2[i] / 144.0;
+        k[3][i] = bend * inv2[i] / 3.0;
     }
     k
 }
@@ -405,10 +392,11 @@ fn physical_hourglass<M: Material>(mat: &M, shapes: &ModeShapes, jac: &[Vec3; 3]
     }
     // Co-rotational frame from the centre Jacobian columns and the edge lengths.
     let a = hex8::edge_lengths(jac);
-    let e1 = jac[0].map(|c| c / (0.5 * a[0]));
+    let inv_half_a0 = 2.0 / a[0];
+    let e1 = jac[0].map(|c| c * inv_half_a0);
     let t = hex8::sub(jac[1], e1.map(|c| c * hex8::dot(jac[1], e1)));
-    let tn = hex8::dot(t, t).sqrt();
-    let e2 = t.map(|c| c / tn);
+    let inv_tn = 1.0 / hex8::dot(t, t).sqrt();
+    let e2 = t.map(|c| c * inv_tn);
     let e3 = hex8::cross(e1, e2);
     let frame = [e1, e2, e3];
     let (kb, g) = (mat.bulk_modulus(), mat.shear_modulus());

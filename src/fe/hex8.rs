@@ -32,6 +32,28 @@ pub const GAMMA: [[f64; 8]; 4] = [
     [-1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0, -1.0],
 ];
 
+/// sum_k Gamma_ak u_k for the four modes, by a factorisation of `GAMMA`: with
+/// A = u0 - u2 - u4 + u6, B = u1 - u3 - u5 + u7, C = u4 - u5 + u6 - u7, D = u0 - u1 + u2 - u3,
+/// the sums are (A + B, A - B, C + D, C - D) (16 additions a component instead of 32).
+#[inline(always)]
+pub fn gamma_sums(u: &[Vec3; 8]) -> [Vec3; 4] {
+    let a = add(sub(u[0], u[2]), sub(u[6], u[4]));
+    let b = add(sub(u[1], u[3]), sub(u[7], u[5]));
+    let c = add(sub(u[4], u[5]), sub(u[6], u[7]));
+    let d = add(sub(u[0], u[1]), sub(u[2], u[3]));
+    [add(a, b), sub(a, b), add(c, d), sub(c, d)]
+}
+
+/// sum_a Gamma_ak r_a for the eight nodes (the transpose of `gamma_sums`): with a = r0 + r1,
+/// b = r0 - r1, c = r2 + r3, d = r2 - r3 the nodes get a + d, b - d, d - a, -(b + d), c - a,
+/// -(b + c), a + c, b - c.
+#[inline(always)]
+pub fn gamma_spread(r: &[Vec3; 4]) -> [Vec3; 8] {
+    let (a, b, c, d) = (add(r[0], r[1]), sub(r[0], r[1]), add(r[2], r[3]), sub(r[2], r[3]));
+    let neg = |u: Vec3| u.map(|x| -x);
+    [add(a, d), sub(b, d), sub(d, a), neg(add(b, d)), sub(c, a), neg(add(b, c)), add(a, c), sub(b, c)]
+}
+
 #[inline(always)]
 pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
@@ -175,6 +197,23 @@ mod tests {
         // Flanagan-Belytschko projection; the raw Gamma are orthogonal to constants.
         for gam in GAMMA {
             assert_eq!(gam.iter().sum::<f64>(), 0.0);
+        }
+    }
+
+    /// The factorised sums are the products with `GAMMA` and its transpose (exact on integers).
+    #[test]
+    fn gamma_sums_and_spread_are_the_gamma_products() {
+        let u: [Vec3; 8] = std::array::from_fn(|k| [k as f64, (k * k) as f64 - 7.0, (3 * k % 5) as f64]);
+        let sums = gamma_sums(&u);
+        for (mode, gam) in GAMMA.iter().enumerate() {
+            let direct: Vec3 = std::array::from_fn(|i| (0..8).map(|k| gam[k] * u[k][i]).sum());
+            assert_eq!(sums[mode], direct);
+        }
+        let r: [Vec3; 4] = std::array::from_fn(|m| [m as f64 + 1.0, 2.0 * m as f64 - 3.0, (m * m) as f64]);
+        let spread = gamma_spread(&r);
+        for k in 0..8 {
+            let direct: Vec3 = std::array::from_fn(|i| (0..4).map(|m| GAMMA[m][k] * r[m][i]).sum());
+            assert_eq!(spread[k], direct);
         }
     }
 }
