@@ -438,8 +438,15 @@ impl Simulation {
             }
         }
         if let Some(water) = &self.model.water {
-            for face in &self.exterior {
-                water.add_face_drag(face, &self.x, &self.v, &mut self.f_ext);
+            // Face forces in parallel, summed at the nodes in face order.
+            let (x, v) = (&self.x, &self.v);
+            let drag: Vec<Option<Vec3>> = self.pool.install(|| self.exterior.par_iter().map(|face| water.face_drag(face, x, v)).collect());
+            for (face, drag) in self.exterior.iter().zip(drag) {
+                if let Some(f) = drag {
+                    for &n in &face.nodes {
+                        self.f_ext[n as usize] = hex8::add(self.f_ext[n as usize], f);
+                    }
+                }
             }
         }
         let started = Instant::now();

@@ -32,30 +32,27 @@ impl Water {
         0.125 * self.density * self.gravity * volume * phi
     }
 
-    /// Adds the drag on one exterior face (outward node order) to `f`.
-    pub fn add_face_drag(&self, face: &Face, x: &[Vec3], v: &[Vec3], f: &mut [Vec3]) {
+    /// The drag on one exterior face (outward node order), the force on each of its 4 nodes;
+    /// None above the water or for a face with no area.
+    pub fn face_drag(&self, face: &Face, x: &[Vec3], v: &[Vec3]) -> Option<Vec3> {
         if self.drag_coefficient == 0.0 {
-            return;
+            return None;
         }
         let n = face.nodes.map(|i| i as usize);
         let centre_z = 0.25 * n.iter().map(|&i| x[i][2]).sum::<f64>();
         if centre_z >= self.level {
-            return;
+            return None;
         }
         let area_vec = hex8::cross(hex8::sub(x[n[2]], x[n[0]]), hex8::sub(x[n[3]], x[n[1]])).map(|a| 0.5 * a);
         let area = hex8::dot(area_vec, area_vec).sqrt();
         if area == 0.0 {
-            return;
+            return None;
         }
         let normal = area_vec.map(|a| a / area);
         let vc = n.iter().fold([0.0; 3], |acc, &i| hex8::add(acc, v[i])).map(|a| 0.25 * a);
         let vn = hex8::dot(vc, normal);
         let magnitude = -0.5 * self.density * self.drag_coefficient * area * vn.abs() * vn;
-        for &i in &n {
-            for d in 0..3 {
-                f[i][d] += 0.25 * magnitude * normal[d];
-            }
-        }
+        Some(normal.map(|c| 0.25 * magnitude * c))
     }
 }
 
