@@ -145,6 +145,10 @@ fn resume_reproduces_the_run(name: &str, case_args: &[&str], every: &str) {
     let (a, b) = (summary(&plain), summary(&ckpt));
     assert_eq!(b["status"], "completed");
     assert_eq!(b["resumed_from_time_s"], written["time_s"]);
+    // The wall time and its shares count the resumed part only (docs/checkpoint-restart.md):
+    // its stepping time is within its wall time.
+    let (wall, steps_s) = (b["wall_time_s"].as_f64().unwrap(), b["time_share"]["steps_s"].as_f64().unwrap());
+    assert!(steps_s > 0.0 && steps_s <= wall && b["time_share"]["output_and_setup_s"].as_f64().unwrap() >= 0.0, "{name}: {}", b["time_share"]);
     for k in ["steps", "energy", "eroded_elements", "simulated_time_s", "dt_final_s", "push_force_max_N", "pressure_area"] {
         assert_eq!(a[k], b[k], "{name}: summary {k}");
     }

@@ -24,13 +24,13 @@ use crate::fe::rigid::Mat3;
 use crate::fe::run::Schedule;
 use crate::fe::self_contact::SelfContact;
 use crate::fe::separation::Separation;
-use crate::fe::solver::{Simulation, Timing};
+use crate::fe::solver::Simulation;
 use crate::io::IoError;
 
 /// File name of the checkpoint in the output directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 /// Layout of the payload; raise it whenever a saved struct changes.
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 const MAGIC: &[u8; 8] = b"SHPCKPT\0";
 const SHIPICE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
@@ -93,7 +93,6 @@ pub struct SimState {
     pub energy: Energies,
     pub reactions: Vec<Vec3>,
     pub eroded_count: usize,
-    pub timing: Timing,
     pub bodies: Vec<BodyState>,
     pub contact_area: Vec<f64>,
     pub contact_nodes_in_contact: Vec<usize>,
@@ -141,7 +140,6 @@ impl Simulation {
             energy: self.energy,
             reactions: self.reactions.clone(),
             eroded_count: self.eroded_count,
-            timing: self.timing,
             bodies: self
                 .rigid_bodies
                 .iter()
@@ -272,7 +270,6 @@ impl Simulation {
         self.energy = s.energy;
         self.reactions = s.reactions;
         self.eroded_count = s.eroded_count;
-        self.timing = s.timing;
         self.contact_area = s.contact_area;
         self.contact_nodes_in_contact = s.contact_nodes_in_contact;
         self.self_contact_nodes = s.self_contact_nodes;
