@@ -548,14 +548,23 @@ impl Simulation {
                     self.f_ext[m] = hex8::add(self.f_ext[m], share);
                 }
             }
-            let area: f64 = self
-                .exterior
-                .iter()
-                .map(|f| {
-                    let k = f.nodes.iter().filter(|&&n| self.in_contact[n as usize]).count();
-                    if k == 0 { 0.0 } else { face_area(f, &self.x) * k as f64 / 4.0 }
-                })
-                .sum();
+            // Summed in fixed chunks, in order: the same for any thread count.
+            let (in_contact, x) = (&self.in_contact, &self.x);
+            let partial: Vec<f64> = self.pool.install(|| {
+                self.exterior
+                    .par_chunks(NODE_CHUNK)
+                    .map(|faces| {
+                        faces
+                            .iter()
+                            .map(|f| {
+                                let k = f.nodes.iter().filter(|&&n| in_contact[n as usize]).count();
+                                if k == 0 { 0.0 } else { face_area(f, x) * k as f64 / 4.0 }
+                            })
+                            .sum::<f64>()
+                    })
+                    .collect()
+            });
+            let area: f64 = partial.iter().sum();
             for &n in &self.contact_nodes {
                 self.in_contact[n as usize] = false;
             }
