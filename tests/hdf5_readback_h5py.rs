@@ -85,6 +85,16 @@ fn run_check(script: &str, args: &[&Path]) {
     );
 }
 
+/// The two tests run one after the other. The HDF5 C library opens its files without
+/// close-on-exec and locks them (flock). A python child that one test spawns while the other
+/// still has its file open inherits that descriptor and holds the lock until the child exits,
+/// so the other test's reader failed with "unable to lock file, errno = 11" (seen once in CI).
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
 fn scratch(name: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let _ = std::fs::remove_dir_all(&dir);
@@ -170,6 +180,7 @@ fn group_json(g: &Group) -> Value {
 
 #[test]
 fn h5py_reads_every_back_end_with_identical_content() {
+    let _serial = serial();
     if !h5py_ready() {
         return;
     }
@@ -257,6 +268,7 @@ fn two_hex_results() -> Result<(Group, Vec<XdmfFrame>), IoError> {
 
 #[test]
 fn xdmf_references_match_the_h5_file() {
+    let _serial = serial();
     if !h5py_ready() {
         return;
     }
