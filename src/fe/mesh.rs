@@ -40,6 +40,16 @@ pub struct Face {
     pub elements: [u32; 2],
 }
 
+impl Face {
+    /// Area vector of the (possibly warped) quadrilateral, half the cross product of its
+    /// diagonals: outward for `elements[0]`, its length the projected area.
+    pub fn area_vector(&self, x: &[crate::fe::hex8::Vec3]) -> crate::fe::hex8::Vec3 {
+        use crate::fe::hex8::{cross, sub};
+        let n = self.nodes.map(|i| x[i as usize]);
+        cross(sub(n[2], n[0]), sub(n[3], n[1])).map(|a| 0.5 * a)
+    }
+}
+
 #[derive(Debug, Clone, Default)]
 pub struct Mesh {
     pub coords: Vec<[f64; 3]>,

@@ -993,9 +993,8 @@ fn normal_stress(mp: &crate::fe::material::MaterialPoint, n: Vec3) -> f64 {
 }
 
 fn face_area(f: &Face, x: &[Vec3]) -> f64 {
-    let n = f.nodes.map(|i| x[i as usize]);
-    let c = hex8::cross(hex8::sub(n[2], n[0]), hex8::sub(n[3], n[1]));
-    0.5 * hex8::dot(c, c).sqrt()
+    let a = f.area_vector(x);
+    hex8::dot(a, a).sqrt()
 }
 
 fn first_by_index(a: Option<(usize, f64)>, b: Option<(usize, f64)>) -> Option<(usize, f64)> {

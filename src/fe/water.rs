@@ -43,7 +43,7 @@ impl Water {
         if centre_z >= self.level {
             return None;
         }
-        let area_vec = hex8::cross(hex8::sub(x[n[2]], x[n[0]]), hex8::sub(x[n[3]], x[n[1]])).map(|a| 0.5 * a);
+        let area_vec = face.area_vector(x);
         let area = hex8::dot(area_vec, area_vec).sqrt();
         if area == 0.0 {
             return None;
