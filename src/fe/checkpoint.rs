@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::fe::contact::Revealed;
+use crate::fe::contact::{Clearance, Revealed};
 use crate::fe::element::ElementState;
 use crate::fe::energy::Energies;
 use crate::fe::hex8::Vec3;
@@ -280,6 +280,7 @@ impl Simulation {
         self.tangential = s.tangential;
         self.node_reference = s.node_reference;
         self.vertex_reference = s.vertex_reference;
+        self.clearance = self.tangential.iter().map(|t| vec![Clearance::NONE; t.len()]).collect();
         self.f_contact = s.f_contact;
         self.f_contact_old = s.f_contact_old;
         self.in_contact = s.in_contact;

@@ -30,6 +30,14 @@
 //! Once nodes have split (`fe::separation`) a point already in contact may find itself behind
 //! another face, one a crack has just exposed or turned: then the depth's growth beyond the
 //! approach (the depth the motion can have made) is revealed too and joins the reference.
+//!
+//! Clearance (a broad phase that changes no result): a node found outside a body at distance d,
+//! or inside deeper than the search depth by d, cannot reach the contact band (inside, at most
+//! the search depth deep) before it has moved d in the body's frame, where the surface stands
+//! still and the distance to it is 1-Lipschitz in the position. The node pass keeps, per node,
+//! that d and the body-frame position it was measured at, and projects the node again only once
+//! it has moved that far: the ice beside and below the hull (within the hull's box, metres from
+//! its surface) is then projected every few thousand steps instead of every step.
 
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
@@ -126,37 +134,41 @@ pub(crate) fn pushing_depth(state: &mut Option<Revealed>, depth: f64, approach: 
 /// Contact forces on the candidate nodes of one interface. `tangential` holds the friction
 /// state (elastic tangential force) per node and `reference` the revealed depth (module header);
 /// both are updated. Returns one entry per input node.
-pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tangential: &mut [Vec3], reference: &mut [Option<Revealed>]) -> Vec<NodeContact> {
+pub fn rigid_contact(
+    c: &RigidContact,
+    body: &RigidBody,
+    inp: &ContactInput,
+    tangential: &mut [Vec3],
+    reference: &mut [Option<Revealed>],
+    clearance: &mut [Clearance],
+) -> Vec<NodeContact> {
     let (lo, hi) = body.world_aabb(c.search_depth);
     let inside_box = |p: &Vec3| (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d]);
+    let known = &*clearance;
     inp.nodes
         .par_iter()
         .map(|&n| {
             let n = n as usize;
             let p = inp.x[n];
             if !inside_box(&p) {
-                return (n, None);
+                return (n, None, None);
             }
             let local = body.to_local(p);
-            let q = Vector::new(local[0], local[1], local[2]);
-            let hit = body.surface.project_local_point_and_get_location_with_max_dist(q, false, c.search_depth);
-            match hit {
-                Some((proj, (tri, _))) if proj.is_inside => {
-                    let to_surface = [proj.point.x - q.x, proj.point.y - q.y, proj.point.z - q.z];
-                    let depth = dot(to_surface, to_surface).sqrt();
-                    let local_normal = if depth > 1e-12 {
-                        to_surface.map(|a| a / depth)
-                    } else {
-                        let nrm = body.surface.triangle(tri).normal().unwrap_or(Vector::Z);
-                        [nrm.x, nrm.y, nrm.z]
-                    };
-                    (n, Some((depth, body.to_world_vector(local_normal), [proj.point.x, proj.point.y, proj.point.z])))
-                }
-                _ => (n, None),
+            if known[n].holds(local) {
+                return (n, None, None);
             }
+            let (hit, measured) = project_node(body, c.search_depth, local);
+            let hit = hit.map(|(depth, local_normal, surface_point)| (depth, body.to_world_vector(local_normal), surface_point));
+            (n, hit, Some(measured))
         })
         .collect::<Vec<_>>()
         .into_iter()
+        .map(|(n, hit, measured)| {
+            if let Some(m) = measured {
+                clearance[n] = m;
+            }
+            (n, hit)
+        })
         .map(|(n, hit)| match hit {
             None => {
                 tangential[n] = [0.0; 3];
@@ -171,6 +183,74 @@ pub fn rigid_contact(c: &RigidContact, body: &RigidBody, inp: &ContactInput, tan
             }
         })
         .collect()
+}
+
+/// Skin of the clearance measurement beyond the search depth, m: a node farther than this from
+/// the contact band is projected again after it has moved this far relative to the body.
+const CLEARANCE_SKIN: f64 = 1.0;
+
+/// How far a contact node may move in a body's frame before it can reach the contact band
+/// (module header, "Clearance").
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Clearance {
+    /// Body-frame position at which `distance` was measured.
+    local: Vec3,
+    /// Distance to the contact band from there, m; 0: project the node every step.
+    distance: f64,
+}
+
+impl Clearance {
+    pub const NONE: Clearance = Clearance { local: [0.0; 3], distance: 0.0 };
+
+    /// A node outside the body at `distance` from its surface. The millimetre's millionth
+    /// taken off covers the round-off of the projection.
+    fn at(local: Vec3, distance: f64) -> Self {
+        Clearance { local, distance: (distance - 1e-9).max(0.0) }
+    }
+
+    /// A node that the search-depth projection did not reach: farther than the search depth
+    /// from the surface, outside, or inside (then too deep for contact). One projection to the
+    /// skin beyond tells how far.
+    fn measure(body: &RigidBody, search_depth: f64, local: Vec3) -> Self {
+        let q = Vector::new(local[0], local[1], local[2]);
+        match body.surface.project_local_point_and_get_location_with_max_dist(q, false, search_depth + CLEARANCE_SKIN) {
+            Some((proj, _)) if proj.is_inside => Clearance::at(local, distance(proj.point, q) - search_depth),
+            Some((proj, _)) => Clearance::at(local, distance(proj.point, q)),
+            None => Clearance::at(local, CLEARANCE_SKIN),
+        }
+    }
+
+    /// The node, now at `local`, is still clear of the contact band.
+    fn holds(&self, local: Vec3) -> bool {
+        let d = sub(local, self.local);
+        self.distance > 0.0 && dot(d, d) < self.distance * self.distance
+    }
+}
+
+/// A node at `local` (body frame) against the body's surface: its depth, the body-frame
+/// normal out of the body and the closest surface point if it is in the contact band (inside,
+/// at most `search_depth` deep), and its clearance.
+fn project_node(body: &RigidBody, search_depth: f64, local: Vec3) -> (Option<(f64, Vec3, Vec3)>, Clearance) {
+    let q = Vector::new(local[0], local[1], local[2]);
+    match body.surface.project_local_point_and_get_location_with_max_dist(q, false, search_depth) {
+        Some((proj, (tri, _))) if proj.is_inside => {
+            let to_surface = [proj.point.x - q.x, proj.point.y - q.y, proj.point.z - q.z];
+            let depth = dot(to_surface, to_surface).sqrt();
+            let normal = if depth > 1e-12 {
+                to_surface.map(|a| a / depth)
+            } else {
+                let nrm = body.surface.triangle(tri).normal().unwrap_or(Vector::Z);
+                [nrm.x, nrm.y, nrm.z]
+            };
+            (Some((depth, normal, [proj.point.x, proj.point.y, proj.point.z])), Clearance::NONE)
+        }
+        Some((proj, _)) => (None, Clearance::at(local, distance(proj.point, q))),
+        None => (None, Clearance::measure(body, search_depth, local)),
+    }
+}
+
+fn distance(a: Vector, b: Vector) -> f64 {
+    (a - b).length()
 }
 
 fn node_force(c: &RigidContact, body: &RigidBody, inp: &ContactInput, n: usize, depth: f64, normal: Vec3, ft: &mut Vec3) -> NodeContact {
@@ -219,12 +299,14 @@ pub struct VertexContact {
 /// with m the face's mass at the projection; frictionless (the node pass carries friction). A
 /// vertex is behind a face only inside the face's brick (`self_contact::inside_brick`).
 /// Candidate faces come from a spatial hash, built for the step, of the ice faces within reach of
-/// the body vertices that lie inside the ice's bounding box.
+/// the body vertices that lie inside the ice's bounding box (that of `surface_nodes`, the nodes
+/// of `faces`).
 #[allow(clippy::too_many_arguments)]
 pub fn rigid_vertices_on_faces(
     c: &RigidContact,
     body: &RigidBody,
     faces: &[crate::fe::mesh::Face],
+    surface_nodes: &[u32],
     hexes: &[[u32; 8]],
     x: &[Vec3],
     v: &[Vec3],
@@ -237,12 +319,10 @@ pub fn rigid_vertices_on_faces(
     let depth = c.search_depth;
     // Broad phase: the vertices inside the ice surface's bounding box.
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for f in faces {
-        for &n in &f.nodes {
-            for d in 0..3 {
-                lo[d] = lo[d].min(x[n as usize][d] - depth);
-                hi[d] = hi[d].max(x[n as usize][d] + depth);
-            }
+    for &n in surface_nodes {
+        for d in 0..3 {
+            lo[d] = lo[d].min(x[n as usize][d] - depth);
+            hi[d] = hi[d].max(x[n as usize][d] + depth);
         }
     }
     let (blo, bhi) = body.world_aabb(0.0);
@@ -250,12 +330,16 @@ pub fn rigid_vertices_on_faces(
         reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
     }
+    // The body-frame box around the ice's box (a micrometre wider for the round-off of the
+    // change of frame) sorts out most vertices before they are moved to the world frame.
+    let (llo, lhi) = body.local_aabb_of(lo, hi);
     let vertices: Vec<(usize, Vec3)> = body
         .surface
         .vertices()
         .iter()
-        .map(|p| add(body.position, body.to_world_vector([p.x, p.y, p.z])))
         .enumerate()
+        .filter(|(_, p)| (0..3).all(|d| p[d] >= llo[d] - 1e-6 && p[d] <= lhi[d] + 1e-6))
+        .map(|(i, p)| (i, add(body.position, body.to_world_vector([p.x, p.y, p.z]))))
         .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
         .collect();
     if vertices.is_empty() {
@@ -330,7 +414,56 @@ pub fn rigid_vertices_on_faces(
 
 #[cfg(test)]
 mod tests {
-    use super::{pushing_depth, Revealed};
+    use super::{project_node, pushing_depth, Clearance, Revealed, CLEARANCE_SKIN};
+    use crate::fe::rigid::RigidBody;
+
+    /// The clearance hides no contact: a node that has moved less than its clearance since it
+    /// was measured is not in the contact band, for points all around a box (outside,
+    /// inside in the band and deeper). Against the box's exact distance, the clearance of a
+    /// point outside within the skin is that distance less 1 nm, so the test cannot pass with
+    /// clearances that are all zero.
+    #[test]
+    fn clearance_never_hides_a_contact() {
+        let half = [2.0, 1.0, 0.5];
+        // Positions are in the body frame, where the surface stands still.
+        let body = RigidBody::cuboid("box", [0.0; 3], half).unwrap();
+        let depth = 0.2;
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut uniform = move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut clear, mut exact, mut moves) = (0, 0, 0);
+        for _ in 0..3000 {
+            let local: [f64; 3] = std::array::from_fn(|d| (2.0 * uniform() - 1.0) * (half[d] + 1.5));
+            let (hit, cl) = project_node(&body, depth, local);
+            if hit.is_some() {
+                assert_eq!(cl, Clearance::NONE);
+                continue;
+            }
+            assert!(cl.distance > 0.0, "{local:?}");
+            clear += 1;
+            // The box's distance outside: the length of the excess over the half extents.
+            let excess: Vec<f64> = (0..3).map(|d| (local[d].abs() - half[d]).max(0.0)).collect();
+            let outside = excess.iter().map(|e| e * e).sum::<f64>().sqrt();
+            if outside > 0.0 && outside < depth + CLEARANCE_SKIN {
+                assert!((cl.distance - (outside - 1e-9)).abs() < 1e-12, "{local:?}: {} vs {outside}", cl.distance);
+                exact += 1;
+            }
+            for _ in 0..5 {
+                let dir: [f64; 3] = std::array::from_fn(|_| 2.0 * uniform() - 1.0);
+                let len = dir.iter().map(|a| a * a).sum::<f64>().sqrt();
+                let r = cl.distance * uniform().sqrt() / len;
+                let moved = [0, 1, 2].map(|d| local[d] + r * dir[d]);
+                assert!(cl.holds(moved));
+                assert!(project_node(&body, depth, moved).0.is_none(), "{local:?} -> {moved:?} within clearance {}", cl.distance);
+                moves += 1;
+            }
+            let beyond = [local[0] + cl.distance * 1.01 + 1e-6, local[1], local[2]];
+            assert!(!cl.holds(beyond));
+        }
+        assert!(clear > 2000 && exact > 300 && moves > 10_000, "{clear} {exact} {moves}");
+    }
 
     fn reference(r: Option<Revealed>) -> f64 {
         r.unwrap().reference

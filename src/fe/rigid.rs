@@ -134,6 +134,21 @@ impl RigidBody {
         (lo, hi)
     }
 
+    /// Body-frame bounding box of the world box [lo, hi] (of its eight corners; it holds the
+    /// box whatever the rotation).
+    pub fn local_aabb_of(&self, lo: Vec3, hi: Vec3) -> (Vec3, Vec3) {
+        let (mut llo, mut lhi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for k in 0..8 {
+            let corner = [0, 1, 2].map(|d| if k & (1 << d) == 0 { lo[d] } else { hi[d] });
+            let l = self.to_local(corner);
+            for d in 0..3 {
+                llo[d] = llo[d].min(l[d]);
+                lhi[d] = lhi[d].max(l[d]);
+            }
+        }
+        (llo, lhi)
+    }
+
     /// Advances the prescribed motion by dt (rotation by Rodrigues' formula).
     pub fn advance(&mut self, dt: f64) {
         self.position = add(self.position, self.velocity.map(|v| v * dt));

@@ -11,7 +11,7 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
-use crate::fe::contact::{self, ContactInput, Revealed, RigidContact};
+use crate::fe::contact::{self, Clearance, ContactInput, Revealed, RigidContact};
 use crate::fe::element::{self, ElementState, Event};
 use crate::fe::energy::Energies;
 use crate::fe::hex8::{self, Vec3};
@@ -124,6 +124,9 @@ pub struct Simulation {
     /// (`contact` module header; `None` = not in contact in the previous step).
     pub(crate) node_reference: Vec<Vec<Option<Revealed>>>,
     pub(crate) vertex_reference: Vec<Vec<Option<Revealed>>>,
+    /// Per body and node: how far the node may move before it is projected on the body again
+    /// (`contact` module header, "Clearance"; changes no result, so not checkpointed).
+    pub(crate) clearance: Vec<Vec<Clearance>>,
     /// Per node, the node it was split from at first (itself if it never split): copies of one
     /// node are one family.
     pub(crate) family: Vec<u32>,
@@ -227,6 +230,7 @@ impl Simulation {
             tangential: Vec::new(),
             node_reference: Vec::new(),
             vertex_reference: Vec::new(),
+            clearance: Vec::new(),
             family: (0..n_nodes as u32).collect(),
             f_contact: vec![[0.0; 3]; n_nodes],
             f_contact_old: vec![[0.0; 3]; n_nodes],
@@ -275,6 +279,7 @@ impl Simulation {
         self.tangential.push(vec![[0.0; 3]; self.x.len()]);
         self.node_reference.push(vec![None; self.x.len()]);
         self.vertex_reference.push(vec![None; body_vertices]);
+        self.clearance.push(vec![Clearance::NONE; self.x.len()]);
     }
 
     /// Whether nodes have split (discrete cracks): the contacts then reveal depth jumps
@@ -515,7 +520,7 @@ impl Simulation {
                 dt_initial: self.dt_initial,
                 revealing,
             };
-            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c]));
+            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c], &mut self.clearance[c]));
             let (mut force, mut moment, mut bow, mut count) = ([0.0; 3], [0.0; 3], [0.0; 3], 0);
             for (&n, nc) in self.contact_nodes.iter().zip(&result) {
                 let n = n as usize;
@@ -533,7 +538,7 @@ impl Simulation {
             }
             // Rigid vertices that entered the ice between its nodes.
             let vertex_hits = self.pool.install(|| {
-                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.dt_initial, revealing, &mut self.vertex_reference[c])
+                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.surface_nodes, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.dt_initial, revealing, &mut self.vertex_reference[c])
             });
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
@@ -715,6 +720,9 @@ impl Simulation {
                 list.push(list[p]);
             }
             for list in &mut self.node_reference {
+                list.push(list[p]);
+            }
+            for list in &mut self.clearance {
                 list.push(list[p]);
             }
             let new = self.prescribed.len() as u32;
