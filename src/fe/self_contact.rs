@@ -74,6 +74,10 @@ pub struct SelfContact {
     /// then (`contact` module header; grows with the node count).
     revealed: Vec<(u64, Option<Revealed>)>,
     calls: u64,
+    /// Candidate-list rebuilds by this process (a diagnostic of the Verlet margin; summary.json
+    /// `self_contact_rebuilds`).
+    #[serde(skip)]
+    rebuilds: u64,
     /// Derived from `candidates` (rebuilt after a resume): the faces in some candidate list,
     /// ascending, the slot of each face in that list, and their two triangles at this step.
     #[serde(skip)]
@@ -88,6 +92,11 @@ impl SelfContact {
     /// Forces the next call to rebuild the candidate list (the surface changed).
     pub fn invalidate(&mut self) {
         self.valid = false;
+    }
+
+    /// Candidate-list rebuilds so far in this process.
+    pub fn rebuilds(&self) -> u64 {
+        self.rebuilds
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -105,7 +114,7 @@ impl SelfContact {
         dt_initial: f64,
         revealing: bool,
     ) -> Vec<Penetration> {
-        if !self.valid || self.moved_too_far(x, p.margin) {
+        if !self.valid || self.moved_too_far(nodes, x, p.margin) {
             self.rebuild(p, nodes, faces, hexes, family, x);
         }
         if self.slot.len() != faces.len() {
@@ -174,12 +183,17 @@ impl SelfContact {
             .collect()
     }
 
-    fn moved_too_far(&self, x: &[Vec3], margin: f64) -> bool {
+    /// Whether a contact node has moved half the margin since the candidates were built. Only
+    /// the contact nodes count: the faces' nodes are among them, and the free nodes of fully
+    /// eroded elements, which take part in no pair, may drift fast (one such node used to
+    /// trigger a rebuild every few dozen steps of test 301).
+    fn moved_too_far(&self, nodes: &[u32], x: &[Vec3], margin: f64) -> bool {
         let limit = 0.25 * margin * margin;
-        self.built_at.len() != x.len() || x.par_iter().zip(&self.built_at).any(|(a, b)| {
-            let d = sub(*a, *b);
-            dot(d, d) > limit
-        })
+        self.built_at.len() != x.len()
+            || nodes.par_iter().any(|&n| {
+                let d = sub(x[n as usize], self.built_at[n as usize]);
+                dot(d, d) > limit
+            })
     }
 
     fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], family: &[u32], x: &[Vec3]) {
@@ -198,6 +212,7 @@ impl SelfContact {
             .collect();
         self.built_at = x.to_vec();
         self.valid = true;
+        self.rebuilds += 1;
         self.index_tested_faces(faces.len());
     }
 
@@ -394,6 +409,35 @@ mod tests {
         assert!(behind_triangle(beside, [top[0], top[1], top[2]], 1.0, 0.0).is_some());
         assert!(!inside_brick(beside, &hex, &x));
         assert!(inside_brick([0.9, 0.5, 0.3], &hex, &x));
+    }
+
+    /// The candidate lists hold while the contact nodes stay within half the margin of where
+    /// they were built, whatever other nodes do: a free node of an eroded brick (in no pair)
+    /// drifting away does not rebuild them; a surface node moving half the margin does.
+    #[test]
+    fn only_contact_nodes_trigger_a_rebuild() {
+        let mut mesh = crate::fe::mesh::block([0.0; 3], [2.0, 1.0, 1.0], [2, 1, 1]).unwrap();
+        mesh.coords.push([5.0, 5.0, 5.0]);
+        let mut x = mesh.coords.clone();
+        let faces: Vec<Face> = mesh.faces().into_iter().filter(|f| f.elements[1] == crate::fe::mesh::NO_ELEMENT).collect();
+        let nodes: Vec<u32> = (0..x.len() as u32 - 1).collect();
+        let family: Vec<u32> = (0..x.len() as u32).collect();
+        let (v, mass) = (vec![[0.0; 3]; x.len()], vec![1.0; x.len()]);
+        let p = SelfContactParams { penalty_factor: 0.1, friction: 0.0, depth: 0.5, margin: 0.2 };
+        let mut sc = SelfContact::default();
+        let mut call = |sc: &mut SelfContact, x: &[Vec3]| sc.penetrations(&p, &nodes, &faces, &mesh.hexes, &family, x, &v, &mass, 1e-3, 1e-3, false);
+        assert!(call(&mut sc, &x).is_empty());
+        assert_eq!(sc.rebuilds(), 1);
+        let free = x.len() - 1;
+        x[free] = [50.0, -20.0, -30.0];
+        call(&mut sc, &x);
+        assert_eq!(sc.rebuilds(), 1, "a node in no pair moved");
+        x[0][2] -= 0.09;
+        call(&mut sc, &x);
+        assert_eq!(sc.rebuilds(), 1, "within half the margin");
+        x[0][2] -= 0.02;
+        call(&mut sc, &x);
+        assert_eq!(sc.rebuilds(), 2, "past half the margin");
     }
 
     #[test]

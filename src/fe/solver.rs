@@ -294,6 +294,11 @@ impl Simulation {
     }
 
     /// Turns on ice-ice eroding self-contact.
+    /// Rebuilds of the ice-ice contact's candidate lists so far (0 without self-contact).
+    pub fn self_contact_rebuilds(&self) -> u64 {
+        self.self_contact.as_ref().map_or(0, |(_, sc)| sc.rebuilds())
+    }
+
     pub fn enable_self_contact(&mut self, params: SelfContactParams) {
         self.self_contact = Some((params, SelfContact::default()));
     }
