@@ -425,7 +425,7 @@ mod tests {
         let (v, mass) = (vec![[0.0; 3]; x.len()], vec![1.0; x.len()]);
         let p = SelfContactParams { penalty_factor: 0.1, friction: 0.0, depth: 0.5, margin: 0.2 };
         let mut sc = SelfContact::default();
-        let mut call = |sc: &mut SelfContact, x: &[Vec3]| sc.penetrations(&p, &nodes, &faces, &mesh.hexes, &family, x, &v, &mass, 1e-3, 1e-3, false);
+        let call = |sc: &mut SelfContact, x: &[Vec3]| sc.penetrations(&p, &nodes, &faces, &mesh.hexes, &family, x, &v, &mass, 1e-3, 1e-3, false);
         assert!(call(&mut sc, &x).is_empty());
         assert_eq!(sc.rebuilds(), 1);
         let free = x.len() - 1;
