@@ -6,7 +6,8 @@ second (e.g. 0.7 m), as seed 002 did it (0.8 -> 0.7 m, "within 5 %").
 R = -hull_force_x from /time_history/data of each run's results.h5, means weighted by the time
 each history row stands for (as summary.json's window means are; postprocess/resistance_bins.py
 for one run). The window of the overall means is [--from, the shorter run's end]; --from
-defaults to the later of the two runs' steady-window starts (summary.json `steady_window`).
+defaults to the later of the two runs' steady-window starts (summary.json
+`ice_resistance_window_s`), else to half the shorter run.
 summary.json gives each run's brick count and wall time for the header.
 
 Example:
@@ -19,19 +20,11 @@ import sys
 
 
 def load(run_dir):
-    import h5py
     import numpy as np
 
-    path = run_dir / "results.h5"
-    if not path.exists():
-        sys.exit(f"{path}: no such file (a run directory of `shipice run` holds results.h5)")
-    with h5py.File(path, "r") as f:
-        cols = f["time_history"].attrs["columns"]
-        cols = (cols.decode() if isinstance(cols, bytes) else str(cols)).split(",")
-        data = f["time_history/data"][()]
-    col = {name: data[:, i] for i, name in enumerate(cols)}
-    if "hull_force_x" not in col:
-        sys.exit(f"{path}: no hull_force_x column (not a ship run: fe.scenario = \"ship\")")
+    import ship_history
+
+    col = ship_history.load(run_dir)
     summary_path = run_dir / "summary.json"
     summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
     t = col["time"]
@@ -63,7 +56,7 @@ def main():
     end = min(a["t"][-1], b["t"][-1])
     start = args.start
     if start is None:
-        starts = [r["summary"].get("steady_window", {}).get("start_s") for r in (a, b)]
+        starts = [(r["summary"].get("ice_resistance_window_s") or [None])[0] for r in (a, b)]
         start = max((s for s in starts if s is not None), default=0.5 * end)
     if not start < end:
         sys.exit(f"--from {start:g} s is not before the end of the shorter run ({end:g} s)")
@@ -81,7 +74,7 @@ def main():
         print(f"| {lo:g}-{hi:g} | {ra / 1e3:.0f} | {rb / 1e3:.0f} | {change(ra, rb)} |")
         lo += args.bin
     ra, rb = mean(a, start, end), mean(b, start, end)
-    print(f"| **{start:g}-{end:g}** | **{ra / 1e3:.0f}** | **{rb / 1e3:.0f}** | **{change(ra, rb)}** |")
+    print(f"| **{start:.4g}-{end:.4g}** | **{ra / 1e3:.0f}** | **{rb / 1e3:.0f}** | **{change(ra, rb)}** |")
 
 
 if __name__ == "__main__":

@@ -25,19 +25,11 @@ def main():
     args = ap.parse_args()
     if not args.bin > 0.0:
         sys.exit("--bin must be positive")
-    import h5py
     import numpy as np
 
-    path = args.run_dir / "results.h5"
-    if not path.exists():
-        sys.exit(f"{path}: no such file (a run directory of `shipice run` holds results.h5)")
-    with h5py.File(path, "r") as f:
-        cols = f["time_history"].attrs["columns"]
-        cols = (cols.decode() if isinstance(cols, bytes) else str(cols)).split(",")
-        data = f["time_history/data"][()]
-    col = {name: data[:, i] for i, name in enumerate(cols)}
-    if "hull_force_x" not in col:
-        sys.exit(f"{path}: no hull_force_x column (not a ship run: fe.scenario = \"ship\")")
+    import ship_history
+
+    col = ship_history.load(args.run_dir)
     t = col["time"]
     weight = np.diff(t, prepend=t[0])
     total = -col["hull_force_x"]
