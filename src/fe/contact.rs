@@ -202,8 +202,8 @@ pub struct Clearance {
 impl Clearance {
     pub const NONE: Clearance = Clearance { local: [0.0; 3], distance: 0.0 };
 
-    /// A node outside the body at `distance` from its surface. The millimetre's millionth
-    /// taken off covers the round-off of the projection.
+    /// A node outside the body at `distance` from its surface, less 1 nm for the round-off of
+    /// the projection.
     fn at(local: Vec3, distance: f64) -> Self {
         Clearance { local, distance: (distance - 1e-9).max(0.0) }
     }
