@@ -117,36 +117,16 @@ impl RigidBody {
 
     /// World-space bounding box of the surface, inflated by `margin`.
     pub fn world_aabb(&self, margin: f64) -> (Vec3, Vec3) {
-        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
         let aabb = self.surface.local_aabb();
-        for k in 0..8 {
-            let local = [
-                if k & 1 == 0 { aabb.mins.x } else { aabb.maxs.x },
-                if k & 2 == 0 { aabb.mins.y } else { aabb.maxs.y },
-                if k & 4 == 0 { aabb.mins.z } else { aabb.maxs.z },
-            ];
-            let w = add(self.position, self.to_world_vector(local));
-            for d in 0..3 {
-                lo[d] = lo[d].min(w[d] - margin);
-                hi[d] = hi[d].max(w[d] + margin);
-            }
-        }
-        (lo, hi)
+        let (mins, maxs) = ([aabb.mins.x, aabb.mins.y, aabb.mins.z], [aabb.maxs.x, aabb.maxs.y, aabb.maxs.z]);
+        let (lo, hi) = box_of_corners(mins, maxs, |l| add(self.position, self.to_world_vector(l)));
+        (lo.map(|a| a - margin), hi.map(|a| a + margin))
     }
 
     /// Body-frame bounding box of the world box [lo, hi] (of its eight corners; it holds the
     /// box whatever the rotation).
     pub fn local_aabb_of(&self, lo: Vec3, hi: Vec3) -> (Vec3, Vec3) {
-        let (mut llo, mut lhi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for k in 0..8 {
-            let corner = [0, 1, 2].map(|d| if k & (1 << d) == 0 { lo[d] } else { hi[d] });
-            let l = self.to_local(corner);
-            for d in 0..3 {
-                llo[d] = llo[d].min(l[d]);
-                lhi[d] = lhi[d].max(l[d]);
-            }
-        }
-        (llo, lhi)
+        box_of_corners(lo, hi, |w| self.to_local(w))
     }
 
     /// Advances the prescribed motion by dt (rotation by Rodrigues' formula).
@@ -169,4 +149,18 @@ impl RigidBody {
             self.rotation = std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|m| step[i][m] * old[m][j]).sum()));
         }
     }
+}
+
+/// Bounding box of the eight corners of the box [lo, hi] mapped by `map` (a change of frame).
+fn box_of_corners(lo: Vec3, hi: Vec3, map: impl Fn(Vec3) -> Vec3) -> (Vec3, Vec3) {
+    let (mut blo, mut bhi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for k in 0..8 {
+        let corner = [0, 1, 2].map(|d| if k & (1 << d) == 0 { lo[d] } else { hi[d] });
+        let m = map(corner);
+        for d in 0..3 {
+            blo[d] = blo[d].min(m[d]);
+            bhi[d] = bhi[d].max(m[d]);
+        }
+    }
+    (blo, bhi)
 }
