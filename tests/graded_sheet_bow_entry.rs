@@ -6,12 +6,14 @@
 //! The sheet is 20 m x 36 m (l_c = 9.0 m): across, B + 3.5 l_c, near the default extent
 //! B + 4 l_c; along x about two l_c, so that both directions have a graded part: the core
 //! reaches bow_gap + v T + l_c = 9.65 m along x and B/2 + l_c/2 = 6.6 m across; outside it the
-//! bricks grow by 1.1 up to the cap 2 h = 1.0 m. Reference: the same run on the uniform sheet
+//! bricks grow by the default 1.2 up to the default cap 4 h = 2.0 m. Reference: the same run on the uniform sheet
 //! (`fe.sheet.growth = 1`). Tolerance on the mean resistance over the steady window: 5 %, the
 //! change seed 002 accepted between its 0.8 m and 0.7 m meshes (its mesh check): grading must
 //! not move the result by more than a mesh refinement may.
-//! Measured (2026-12-17): uniform 5,760 bricks, 4.272e5 N; graded 3,456 bricks, 4.283e5 N
-//! (+0.26 %; 0.1 s bins within 0.6 %); with a core of l_c beyond the hull's sides +0.13 %. On a
+//! Measured (session 11, growth 1.2 and cap 4 h, the defaults since): uniform 5,760 bricks,
+//! 4.2722e5 N; graded 2,240 bricks, 4.2929e5 N (+0.48 %). With growth 1.1 and cap 2 h (sessions
+//! 8-10): graded 3,456 bricks, 4.283e5 N (+0.26 %; 0.1 s bins within 0.6 %); with a core of l_c
+//! beyond the hull's sides +0.13 %. On a
 //! 24 m wide sheet, its fixed sides 1.1 l_c from the hull's, the graded sheet gave +3.1 % (0.1 s
 //! bins up to +6 %; grading along x alone under 0.5 %): coarse bricks between the core and
 //! near fixed sides stiffen the sheet, so keep the default width when grading. On test 301 at
@@ -59,7 +61,7 @@ fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
     let dir = std::env::temp_dir().join(format!("shipice_graded_sheet_hull_{}", std::process::id()));
     let hull_file = write_hull(&dir);
     let uniform = run(&hull_file, 1.0);
-    let graded = run(&hull_file, 1.1);
+    let graded = run(&hull_file, 1.2);
     let _ = std::fs::remove_dir_all(&dir);
 
     let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));

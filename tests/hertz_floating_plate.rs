@@ -48,6 +48,19 @@
 //!    omega dt = 1.7) show an energy error of about 4 % of a sub-joule total, enough to trip the
 //!    default 5 % watchdog: it is raised to 25 % here and the end balance asserted (< 1 %).
 //!
+//! 1b. The same plate meshed as the ship scenario's sheets (`fe::scenario::Grading`): 2 layers,
+//!    0.77 h at the load (0.8 m in 1.04 m ice), growth 1.2 to at most 4 h (aspect 8 with h/2
+//!    layers), 15 x 15 x 2 = 450 bricks. Same tolerance, 5 %. Measured (session 11, ratio to
+//!    Hertz; the same plate, load and run, 1 thread):
+//!      uniform 0.77 h (growth 1) ............................. 1.0357 (5,408 bricks)
+//!      growth 1.1, cap 2 h (the sheets' grading until session 11) 1.0182 (1,152)
+//!      growth 1.15, cap 4 h .................................. 1.0014 (512)
+//!      growth 1.2, cap 3 h ................................... 0.9904 (578)
+//!      growth 1.2, cap 4 h (the sheets' grading since) ....... 0.9875 (450)
+//!    The grading here starts at the load; in the ship sheets it starts l_c/2 beside the hull's
+//!    path, so this is the harder case. Two one-point layers are stiffer than Hertz (the
+//!    uniform 1.036); each coarser grading softens the plate round the load by a few per cent.
+//!
 //! 2. Floating block: a 2 m x 2 m x 1 m ice block (2 x 2 x 1 bricks, rho_i 910, seed 002 moduli)
 //!    released with its top 0.5 m under sea water (rho_w 1025) rises (surfaces at 1.75 s) and,
 //!    with face drag C_d = 1 and mass damping at the heave frequency sqrt(rho_w g/(rho_i h)),
@@ -226,6 +239,19 @@ fn point_load_centre_deflection_matches_hertz() {
         n * n * p.layers,
         t0.elapsed().as_secs_f64()
     );
+    assert!(dw.abs() < 2e-3 * w, "not relaxed: {dw}");
+    assert!(err < 0.01, "energy error {err}");
+    assert!((w / p.hertz() - 1.0).abs() < 0.05, "centre deflection {w} vs Hertz {}", p.hertz());
+}
+
+/// The plate meshed as the ship scenario's sheets (header, 1b).
+#[test]
+fn sheet_grading_of_the_ship_scenario_matches_hertz() {
+    let p = Plate { layers: 2, a0_over_h: 0.77, growth: 1.2, a_max_over_h: 4.0, ..PLATE };
+    let (w, dw, steps, err) = centre_deflection(&p, T_END, 2);
+    let n = stations(&p).len() - 1;
+    println!("Hertz, ship-sheet grading: w = {w:.5e} m vs {:.5e} m (ratio {:.4}); {} elements, {steps} steps", p.hertz(), w / p.hertz(), n * n * p.layers);
+    assert_eq!(n * n * p.layers, 450);
     assert!(dw.abs() < 2e-3 * w, "not relaxed: {dw}");
     assert!(err < 0.01, "energy error {err}");
     assert!((w / p.hertz() - 1.0).abs() < 0.05, "centre deflection {w} vs Hertz {}", p.hertz());

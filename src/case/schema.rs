@@ -493,16 +493,16 @@ pub struct SheetScenario {
     /// widened by l_c / 2 on each side, and l_c ahead of the final stem position); 1 = uniform
     /// (`fe::scenario::Grading`, docs/fe-model.md "Ship in ice").
     pub growth: f64,
-    /// Largest in-plane element size of the graded part, m; `None` = twice the ice thickness
-    /// (the cap verified on the floating plate, tests/hertz_floating_plate.rs). No grading where
-    /// it is below `growth` x `fe.element_size`.
+    /// Largest in-plane element size of the graded part, m; `None` = four times the ice
+    /// thickness (the cap verified on the floating plate with the sheets' two layers,
+    /// tests/hertz_floating_plate.rs). No grading where it is below `growth` x `fe.element_size`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_element_size: Option<f64>,
 }
 
 impl Default for SheetScenario {
     fn default() -> Self {
-        Self { length: None, width: None, bow_gap: 0.05, far_edges: FarEdges::default(), growth: 1.1, max_element_size: None }
+        Self { length: None, width: None, bow_gap: 0.05, far_edges: FarEdges::default(), growth: 1.2, max_element_size: None }
     }
 }
 

@@ -89,9 +89,11 @@ fn divisions(length: f64, element_size: f64) -> usize {
 }
 
 /// In-plane sizes of the ship scenario's sheet: `fe.element_size` in a core, growing
-/// geometrically by `fe.sheet.growth` outside it up to `fe.sheet.max_element_size` (default
-/// twice the ice thickness). The floating-plate point load of tests/hertz_floating_plate.rs is
-/// within 1 % of Hertz's deflection on such a mesh (0.5 h at the load, growth 1.08, cap 2 h).
+/// geometrically by `fe.sheet.growth` (default 1.2) outside it up to `fe.sheet.max_element_size`
+/// (default four times the ice thickness). The floating-plate point load of
+/// tests/hertz_floating_plate.rs is within 1.3 % of Hertz's deflection on such a mesh with the
+/// sheets' two layers (0.77 h at the load, growth 1.2, cap 4 h; 1.8 % with growth 1.1, cap 2 h,
+/// the defaults until session 11).
 struct Grading {
     size: f64,
     growth: f64,
@@ -101,7 +103,7 @@ struct Grading {
 impl Grading {
     fn of(case: &Case) -> Grading {
         let sheet = &case.fe.sheet;
-        let max = sheet.max_element_size.unwrap_or(2.0 * case.ice.thickness);
+        let max = sheet.max_element_size.unwrap_or(4.0 * case.ice.thickness);
         Grading { size: case.fe.element_size, growth: sheet.growth, max }
     }
 
@@ -489,8 +491,8 @@ mod tests {
     /// with the FE ice): 0.8 m over the core (to 0.05 + 16 + l_c ahead; across, to l_c/2 beyond
     /// the 5.3 m half-breadth of the bow's first 16.8 m, the vertices of meshes/uikku.stl forward
     /// of x = 150 - 16.8 m and below the ice's top giving 5.29 m),
-    /// then each element at most `growth` times its neighbour (1.1 x the stretch of the graded
-    /// part, under 1.06), none above the cap 2 h = 2.08 m, and the sheet ends at its extent.
+    /// then each element at most `growth` times its neighbour (1.2 x the stretch of the graded
+    /// part, under 1.06), none above the cap 4 h = 4.16 m, and the sheet ends at its extent.
     /// With growth 1 the mesh is the uniform one.
     #[test]
     fn sheet_is_uniform_in_its_core_and_graded_outside() {
@@ -514,18 +516,20 @@ mod tests {
                 if at.abs() < core - 0.8 {
                     assert!((a - 0.8).abs() < 1e-6, "element of {a} m at {at} m inside the core");
                 }
-                assert!(a < 2.08 * 1.06, "element of {a} m at {at} m above the cap");
+                assert!(a < 4.16 * 1.06, "element of {a} m at {at} m above the cap");
             }
             for w in sizes.windows(2) {
                 let ratio = (w[1].1 / w[0].1).max(w[0].1 / w[1].1);
-                assert!(ratio < 1.1 * 1.06, "sizes {} and {} m at {} m", w[0].1, w[1].1, w[1].0);
+                assert!(ratio < 1.2 * 1.06, "sizes {} and {} m at {} m", w[0].1, w[1].1, w[1].0);
             }
-            assert!(sizes.iter().any(|&(_, a)| a > 1.9), "no graded part");
+            // Along x the graded 15.8 m reach 3.4 m (8 elements), across the cap 4.16 m.
+            assert!(sizes.iter().any(|&(_, a)| a > 3.0), "no graded part");
         }
         let uniform = crate::case::load(Some(&path), &["fe.sheet.growth=1".to_string()]).unwrap().case;
         let n_uniform = build(&uniform, None).unwrap().model.mesh.hexes.len();
-        // 59 x 104 x 2 uniform; the graded sheet has 51 x 68 x 2 (1.77 times fewer).
+        // 59 x 104 x 2 uniform; the graded sheet has 48 x 56 x 2 (2.28 times fewer; 51 x 68 x 2
+        // with growth 1.1 and the cap 2 h until session 11).
         assert_eq!(n_uniform, 59 * 104 * 2);
-        assert_eq!(setup.model.mesh.hexes.len(), 51 * 68 * 2);
+        assert_eq!(setup.model.mesh.hexes.len(), 48 * 56 * 2);
     }
 }
