@@ -221,6 +221,14 @@ const PLATE: Plate = Plate {
 };
 const T_END: f64 = 3.5;
 
+/// The checks both plates pass: relaxed (the deflection moved under 0.2 % over the last
+/// 0.5 s), energy balance within 1 %, centre deflection within 5 % of Hertz (header).
+fn assert_relaxed_at_hertz(p: &Plate, w: f64, dw: f64, err: f64) {
+    assert!(dw.abs() < 2e-3 * w, "not relaxed: {dw}");
+    assert!(err < 0.01, "energy error {err}");
+    assert!((w / p.hertz() - 1.0).abs() < 0.05, "centre deflection {w} vs Hertz {}", p.hertz());
+}
+
 #[test]
 fn point_load_centre_deflection_matches_hertz() {
     let p = PLATE;
@@ -239,9 +247,7 @@ fn point_load_centre_deflection_matches_hertz() {
         n * n * p.layers,
         t0.elapsed().as_secs_f64()
     );
-    assert!(dw.abs() < 2e-3 * w, "not relaxed: {dw}");
-    assert!(err < 0.01, "energy error {err}");
-    assert!((w / p.hertz() - 1.0).abs() < 0.05, "centre deflection {w} vs Hertz {}", p.hertz());
+    assert_relaxed_at_hertz(&p, w, dw, err);
 }
 
 /// The plate meshed as the ship scenario's sheets (header, 1b).
@@ -252,9 +258,7 @@ fn sheet_grading_of_the_ship_scenario_matches_hertz() {
     let n = stations(&p).len() - 1;
     println!("Hertz, ship-sheet grading: w = {w:.5e} m vs {:.5e} m (ratio {:.4}); {} elements, {steps} steps", p.hertz(), w / p.hertz(), n * n * p.layers);
     assert_eq!(n * n * p.layers, 450);
-    assert!(dw.abs() < 2e-3 * w, "not relaxed: {dw}");
-    assert!(err < 0.01, "energy error {err}");
-    assert!((w / p.hertz() - 1.0).abs() < 0.05, "centre deflection {w} vs Hertz {}", p.hertz());
+    assert_relaxed_at_hertz(&p, w, dw, err);
 }
 
 /// A 2 m x 2 m x 1 m ice block (2 x 2 x 1 bricks) released with its top 0.5 m under water.
