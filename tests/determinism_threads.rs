@@ -11,7 +11,9 @@
 //! split too). 300 steps (7.2 ms): every element of the small block has yielded and 56 have
 //! eroded (1192 of 4096 in the large one; yielding in > 10 and erosion in > 0 elements are
 //! asserted), with 1, 2 and 3 threads (3 on a 2-core machine also tests over-subscription).
-//! Run time 1.5 s for the six runs.
+//! Run time 1.5 s for the six runs. The small block again with the thickness stretch's inertia
+//! raised 8 times (`fe::thickness_inertia`, whose edge groups are solved in chunks of groups and
+//! whose kinetic energy is summed in fixed chunks): here the groups are the block's columns.
 //!
 //! Reference: the 1-thread run. Tolerance: none. Positions, velocities, accelerations, time,
 //! dt, energies, reactions and every field of every element state are compared with
@@ -25,8 +27,9 @@ use shipice::fe::solver::Simulation;
 
 const STEPS: usize = 300;
 
-/// An n x n x 4 block of 0.1 m bricks, punched over its central 40 % x 40 %.
-fn model(n: usize) -> Model {
+/// An n x n x 4 block of 0.1 m bricks, punched over its central 40 % x 40 %, with the factor
+/// `thickness_inertia` on the bricks' zeta stretch.
+fn model(n: usize, thickness_inertia: f64) -> Model {
     let w = 0.1 * n as f64;
     let mesh = mesh::block([0.0; 3], [w, w, 0.4], [n, n, 4]).unwrap();
     let bottom = mesh.nodes_where(|p| p[2] < 1e-9);
@@ -38,6 +41,7 @@ fn model(n: usize) -> Model {
         density: 910.0,
         kernel: KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
         time_step_scale: 0.9,
+        thickness_inertia,
         gravity: [0.0, 0.0, -9.81],
         water: None,
         velocity_bcs: vec![
@@ -50,8 +54,8 @@ fn model(n: usize) -> Model {
     }
 }
 
-fn run(n: usize, threads: usize) -> Simulation {
-    let mut sim = Simulation::new(model(n), threads).unwrap();
+fn run(n: usize, threads: usize, thickness_inertia: f64) -> Simulation {
+    let mut sim = Simulation::new(model(n, thickness_inertia), threads).unwrap();
     // Erosion removes energy from the balance by design; the watchdog is not under test.
     sim.watchdog.max_energy_error = f64::INFINITY;
     for _ in 0..STEPS {
@@ -77,16 +81,17 @@ fn one_two_and_three_threads_give_bit_identical_states() {
     // 10 x 10 x 4: 400 elements, two element chunks. 32 x 32 x 4: 4096 elements and 5445 nodes,
     // so the node passes (chunks of 4096 nodes) are split as well.
     for n in [10, 32] {
-        compare(n);
+        compare(n, 1.0);
     }
+    compare(10, 8.0);
 }
 
-fn compare(n: usize) {
+fn compare(n: usize, thickness_inertia: f64) {
     let t0 = std::time::Instant::now();
-    let reference = run(n, 1);
+    let reference = run(n, 1, thickness_inertia);
     let yielded = reference.elements.iter().filter(|e| e.mp.plastic_strain > 0.0).count();
     println!(
-        "{n} x {n} x 4, 1 thread: t = {:.4e} s, {} steps, {yielded} elements yielded, {} eroded, energy {:?} ({:.2} s)",
+        "{n} x {n} x 4, thickness inertia {thickness_inertia}, 1 thread: t = {:.4e} s, {} steps, {yielded} elements yielded, {} eroded, energy {:?} ({:.2} s)",
         reference.time,
         reference.steps,
         reference.eroded_count,
@@ -96,7 +101,7 @@ fn compare(n: usize) {
     assert!(yielded > 10, "the block must yield: {yielded}");
     assert!(reference.eroded_count > 0, "the block must erode");
     for threads in [2, 3] {
-        let sim = run(n, threads);
+        let sim = run(n, threads, thickness_inertia);
         assert_eq!(sim.steps, reference.steps);
         assert_eq!(sim.time.to_bits(), reference.time.to_bits(), "{threads} threads: time");
         assert_eq!(sim.dt.to_bits(), reference.dt.to_bits(), "{threads} threads: dt");

@@ -18,13 +18,18 @@
 //! bins up to +6 %; grading along x alone under 0.5 %): coarse bricks between the core and
 //! near fixed sides stiffen the sheet, so keep the default width when grading. On test 301 at
 //! 0.8 m (0.2 m/s, 1-2 s) the change was -0.9 % (docs/fe-model.md "Grading").
+//!
+//! Second test: the graded sheet with the thickness stretch's inertia raised 8 times
+//! (`fe.sheet.thickness_inertia`) against the lumped mass, same tolerance. Measured (session 12):
+//! 4.2953e5 against 4.2929e5 N (+0.06 %), 5,715 steps against 9,380 (the 0.5 x 0.5 x 0.25 m
+//! bricks' step 1.64 times as long).
 
 #[path = "common/small_hull.rs"]
 mod small_hull;
 
 use small_hull::{run_case, write_hull};
 
-fn run(hull_file: &std::path::Path, growth: f64) -> serde_json::Value {
+fn run(hull_file: &std::path::Path, growth: f64, thickness_inertia: f64) -> serde_json::Value {
     let text = format!(
         r#"mode = "fe"
 [ice]
@@ -45,6 +50,7 @@ form = "physical"
 length = 20.0
 width = 36.0
 growth = {growth}
+thickness_inertia = {thickness_inertia}
 [run]
 end_time = 0.6
 output_interval = 10.0
@@ -53,15 +59,15 @@ threads = 2
 "#,
         hull_file.display()
     );
-    run_case(&text, "graded_sheet_bow_entry.toml", &format!("graded_sheet_{growth}"))
+    run_case(&text, "graded_sheet_bow_entry.toml", &format!("graded_sheet_{growth}_{thickness_inertia}"))
 }
 
 #[test]
 fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
     let dir = std::env::temp_dir().join(format!("shipice_graded_sheet_hull_{}", std::process::id()));
     let hull_file = write_hull(&dir);
-    let uniform = run(&hull_file, 1.0);
-    let graded = run(&hull_file, 1.2);
+    let uniform = run(&hull_file, 1.0, 1.0);
+    let graded = run(&hull_file, 1.2, 1.0);
     let _ = std::fs::remove_dir_all(&dir);
 
     let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));
@@ -80,4 +86,24 @@ fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
     assert!(elements(&graded) < 40 * 72 * 2 * 3 / 4, "graded sheet of {} bricks", elements(&graded));
     assert!(r_u > 0.0, "no resistance on the uniform sheet");
     assert!((r_g / r_u - 1.0).abs() < 0.05, "graded {r_g:.4e} N vs uniform {r_u:.4e} N");
+}
+
+/// The same bow entry on the graded sheet with the bricks' thickness stretch 8 times as heavy
+/// (`fe.sheet.thickness_inertia`, `fe::thickness_inertia`) against the lumped mass: the step is
+/// longer (fewer steps), and the mean resistance within the same 5 % (a numerical device must
+/// not move the result by more than a mesh refinement may).
+#[test]
+fn thickness_inertia_keeps_the_bow_entry_resistance() {
+    let dir = std::env::temp_dir().join(format!("shipice_thickness_inertia_hull_{}", std::process::id()));
+    let hull_file = write_hull(&dir);
+    let lumped = run(&hull_file, 1.2, 1.0);
+    let scaled = run(&hull_file, 1.2, 8.0);
+    let _ = std::fs::remove_dir_all(&dir);
+    let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));
+    let (r_l, r_s) = (get(&lumped, "ice_resistance_mean_N"), get(&scaled, "ice_resistance_mean_N"));
+    let (n_l, n_s) = (get(&lumped, "steps"), get(&scaled, "steps"));
+    eprintln!("lumped: R {r_l:.4e} N, {n_l} steps, {} s; thickness inertia 8: R {r_s:.4e} N ({:+.2} %), {n_s} steps, {} s", get(&lumped, "wall_time_s"), (r_s / r_l - 1.0) * 100.0, get(&scaled, "wall_time_s"));
+    assert!(r_l > 0.0, "no resistance");
+    assert!(n_s < 0.8 * n_l, "{n_s} steps with the thickness inertia against {n_l}");
+    assert!((r_s / r_l - 1.0).abs() < 0.05, "thickness inertia {r_s:.4e} N vs lumped {r_l:.4e} N");
 }

@@ -67,6 +67,7 @@ fn model(bcs: Vec<VelocityBc>, damping: f64) -> Model {
             erode_failed: true,
         },
         time_step_scale: 0.9,
+        thickness_inertia: 1.0,
         gravity: [0.0; 3],
         water: None,
         velocity_bcs: bcs,

@@ -45,11 +45,12 @@ const K: f64 = 5.26e9;
 const G: f64 = 2.2e9;
 
 fn max_speed_after(n: [usize; 3], time_step_scale: f64, steps: usize) -> Result<f64, String> {
-    max_speed_after_sized([1.0; 3], n, time_step_scale, 0.06, steps)
+    max_speed_after_sized([1.0; 3], n, time_step_scale, 0.06, 1.0, steps)
 }
 
-/// As above with bricks of `size` and the linear bulk-viscosity coefficient `q_linear`.
-fn max_speed_after_sized(size: [f64; 3], n: [usize; 3], time_step_scale: f64, q_linear: f64, steps: usize) -> Result<f64, String> {
+/// As above with bricks of `size`, the linear bulk-viscosity coefficient `q_linear` and the
+/// factor `thickness_inertia` on the bricks' zeta stretch (`fe::thickness_inertia`).
+fn max_speed_after_sized(size: [f64; 3], n: [usize; 3], time_step_scale: f64, q_linear: f64, thickness_inertia: f64, steps: usize) -> Result<f64, String> {
     let mesh = mesh::block([0.0; 3], std::array::from_fn(|d| size[d] * n[d] as f64), n).unwrap();
     let model = Model {
         mesh,
@@ -57,6 +58,7 @@ fn max_speed_after_sized(size: [f64; 3], n: [usize; 3], time_step_scale: f64, q_
         density: 910.0,
         kernel: KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear, erode_failed: true },
         time_step_scale,
+        thickness_inertia,
         gravity: [0.0; 3],
         water: None,
         velocity_bcs: vec![],
@@ -103,7 +105,7 @@ fn free_bodies_are_stable_at_the_default_time_step_scale() {
 /// Flat bricks with the bulk viscosity off are stable at the default scale: the diagnosis.
 #[test]
 fn flat_bricks_are_stable_without_linear_bulk_viscosity() {
-    let v = max_speed_after_sized([4.8, 4.8, 0.25], [3, 3, 4], 0.9, 0.0, 3000);
+    let v = max_speed_after_sized([4.8, 4.8, 0.25], [3, 3, 4], 0.9, 0.0, 1.0, 3000);
     println!("4.8 x 4.8 x 0.25 bricks, Q2 = 0: {v:?}");
     assert!(matches!(v, Ok(s) if s < 1.0), "{v:?}");
 }
@@ -112,7 +114,7 @@ fn flat_bricks_are_stable_without_linear_bulk_viscosity() {
 /// are stable with the default Q2.
 #[test]
 fn flat_bricks_are_stable_with_default_bulk_viscosity() {
-    let v = max_speed_after_sized([4.8, 4.8, 0.25], [3, 3, 4], 0.9, 0.06, 3000);
+    let v = max_speed_after_sized([4.8, 4.8, 0.25], [3, 3, 4], 0.9, 0.06, 1.0, 3000);
     println!("4.8 x 4.8 x 0.25 bricks, Q2 = 0.06: {v:?}");
     assert!(matches!(v, Ok(s) if s < 1.0), "{v:?}");
 }
@@ -122,9 +124,51 @@ fn flat_bricks_are_stable_with_default_bulk_viscosity() {
 #[test]
 fn one_free_brick_goes_unstable_just_above_the_step() {
     for size in [[1.0, 1.0, 1.0], [0.8, 0.8, 0.52]] {
-        let stable = max_speed_after_sized(size, [1, 1, 1], 0.9, 0.0, 2000);
+        let stable = max_speed_after_sized(size, [1, 1, 1], 0.9, 0.0, 1.0, 2000);
         assert!(matches!(stable, Ok(s) if s < 1.0), "{size:?} at 0.9: {stable:?}");
-        let unstable = max_speed_after_sized(size, [1, 1, 1], 1.15, 0.0, 2000);
+        let unstable = max_speed_after_sized(size, [1, 1, 1], 1.15, 0.0, 1.0, 2000);
         assert!(!matches!(unstable, Ok(s) if s < 1.0), "{size:?} at 1.15 should blow up: {unstable:?}");
+    }
+}
+
+/// Fourth case, the thickness stretch's inertia raised by s = 8 (`fe::thickness_inertia`, the
+/// ship scenario's sheets). The step of the Uikku sheet's flat brick (0.8 x 0.8 x 0.52 m) is then
+/// Weyl's bound with w_zeta^2 / s: (lambda |w|^2 + 2 mu max w^2) falls from 42.15 to 20.48 GPa/m^2
+/// for the seed 002 ice, a step 1.434 times as long (checked on `Simulation::dt`, to round-off).
+/// The exact largest eigenvalue of the scaled uniform-strain problem is 20.01 GPa/m^2 (numpy), so
+/// the bound is again tight: one free brick is stable at 0.9 and blows up at 1.15 times its step.
+/// For the default case's 2 x 2 x 0.52 m bricks the scaled normal bound (5.68 GPa/m^2) fell below
+/// the shear across the thickness with its rotation free, mu (w_z^2 + w_x^2) = 8.69 GPa/m^2,
+/// which the added inertia does not slow: one free brick blew up at 0.81 times the step the
+/// normal bound gave (found on the default case, whose energy error reached 30 % in 0.03 s), and
+/// the step now takes the larger of the two (element.rs `free_brick_speed`): it is stable at 0.9
+/// and blows up at 1.15, and so is a 4.16 x 4.16 x 0.52 m brick (the graded far field). Measured
+/// critical scales, single brick, physical hourglass, no bulk viscosity: 1.012 (0.8 m), 1.000
+/// (2 m and 4.16 m). A 6 x 6 x 2 sheet of each runs 3000 steps at the default scale with the
+/// default bulk viscosity.
+#[test]
+fn flat_bricks_with_thickness_inertia_are_stable_at_their_longer_step() {
+    let step = |s: f64| {
+        let mesh = mesh::block([0.0; 3], [0.8, 0.8, 0.52], [1, 1, 1]).unwrap();
+        let kernel = KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.0, erode_failed: true };
+        let model = Model { thickness_inertia: s, ..Model::new(mesh, MaterialModel::Elastic(Elastic { bulk: K, shear: G }), 910.0, kernel) };
+        Simulation::new(model, 1).unwrap().dt
+    };
+    let (lambda, mu) = (K - 2.0 * G / 3.0, G);
+    let weyl = |s: f64| {
+        let w2 = [1.0 / 0.64, 1.0 / 0.64, 1.0 / (0.52 * 0.52 * s)];
+        lambda * (w2[0] + w2[1] + w2[2]) + 2.0 * mu * w2[0].max(w2[2])
+    };
+    let (ratio, expected) = (step(8.0) / step(1.0), (weyl(1.0) / weyl(8.0)).sqrt());
+    println!("step ratio {ratio:.6} (Weyl {expected:.6}; {:.2} and {:.2} GPa/m^2)", weyl(1.0) / 1e9, weyl(8.0) / 1e9);
+    assert!((ratio / expected - 1.0).abs() < 1e-9 && ratio > 1.4, "{ratio} vs {expected}");
+    for size in [[0.8, 0.8, 0.52], [2.0, 2.0, 0.52], [4.16, 4.16, 0.52]] {
+        let stable = max_speed_after_sized(size, [1, 1, 1], 0.9, 0.0, 8.0, 2000);
+        assert!(matches!(stable, Ok(s) if s < 1.0), "{size:?} at 0.9: {stable:?}");
+        let unstable = max_speed_after_sized(size, [1, 1, 1], 1.15, 0.0, 8.0, 2000);
+        assert!(!matches!(unstable, Ok(s) if s < 1.0), "{size:?} at 1.15 it should blow up: {unstable:?}");
+        let sheet = max_speed_after_sized(size, [6, 6, 2], 0.9, 0.06, 8.0, 3000);
+        println!("6 x 6 x 2 sheet of {size:?} at 0.9 with s = 8: {sheet:?}");
+        assert!(matches!(sheet, Ok(s) if s < 1.0), "{size:?} sheet: {sheet:?}");
     }
 }

@@ -498,11 +498,16 @@ pub struct SheetScenario {
     /// tests/hertz_floating_plate.rs). No grading where it is below `growth` x `fe.element_size`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_element_size: Option<f64>,
+    /// Factor on the inertia of the bricks' thickness stretch (selective mass scaling,
+    /// `fe::thickness_inertia`); 1 = lumped mass alone. Default 8: a 1.43 times longer step for
+    /// the Uikku sheet's 0.8 x 0.8 x 0.52 m bricks, the 80 s run of test 301 within 0.3 % of the
+    /// lumped mass's (docs/fe-model.md "Thickness inertia").
+    pub thickness_inertia: f64,
 }
 
 impl Default for SheetScenario {
     fn default() -> Self {
-        Self { length: None, width: None, bow_gap: 0.05, far_edges: FarEdges::default(), growth: 1.2, max_element_size: None }
+        Self { length: None, width: None, bow_gap: 0.05, far_edges: FarEdges::default(), growth: 1.2, max_element_size: None, thickness_inertia: 8.0 }
     }
 }
 

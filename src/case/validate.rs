@@ -179,6 +179,9 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("fe.sheet.bow_gap", fe.sheet.bow_gap, Ge(0.0), Hi::Any, "m"),
         // 1.5 at most: beyond that it is a jump in size, not a grading (docs/fe-model.md "Ship in ice").
         ("fe.sheet.growth", fe.sheet.growth, Ge(1.0), Le(1.5), ""),
+        // Beyond 16 the step gains nothing more (the in-plane modes set it) and the thickness
+        // stretch slows four times (fe::thickness_inertia).
+        ("fe.sheet.thickness_inertia", fe.sheet.thickness_inertia, Ge(1.0), Le(16.0), ""),
         // sqrt(f) < 2 keeps a node on its penalty spring stable; 1 is already stiff.
         ("fe.contact.penalty_factor", fe.contact.penalty_factor, Gt(0.0), Le(1.0), ""),
         ("fe.contact.decay", fe.contact.decay, Ge(0.0), Hi::Any, "s/m"),

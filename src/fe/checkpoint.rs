@@ -290,6 +290,7 @@ impl Simulation {
         self.work_on_ice = s.work_on_ice;
         self.work_contact_on_ice = s.work_contact_on_ice;
         self.work_drivers = s.work_drivers;
+        self.rebuild_thickness_inertia();
         Ok(())
     }
 }

@@ -100,11 +100,14 @@ pub enum Event {
 
 /// Advances one live element by `dt` (velocities at t^{n+1/2}, coordinates at t^{n+1}) and
 /// writes its nodal forces (internal + hourglass; the force on the node). Returns the stable
-/// element step and the event.
+/// element step and the event. `zeta_inertia` is the factor on the inertia of the brick's
+/// stretching along zeta (`fe::thickness_inertia`; 1 for the lumped mass alone).
 #[inline]
+#[allow(clippy::too_many_arguments)]
 pub fn step<M: Material>(
     mat: &M,
     p: &KernelParams,
+    zeta_inertia: f64,
     x: &[Vec3; 8],
     v: &[Vec3; 8],
     dt: f64,
@@ -159,7 +162,7 @@ pub fn step<M: Material>(
         (0.0, 0.0)
     };
     let jac = hex8::centre_jacobian(x);
-    let c_step = free_brick_speed(mat.step_lame(&st.mp), rho, hex8::edge_lengths(&jac));
+    let c_step = free_brick_speed(mat.step_lame(&st.mp), rho, hex8::edge_lengths(&jac), zeta_inertia);
     let dt_element = length / (q_speed + (q_speed * q_speed + c_step * c_step).sqrt());
 
     // Stress power: trapezoid over the step of the deviator and pressure, plus viscosity.
@@ -238,18 +241,31 @@ pub fn step<M: Material>(
 /// unstable at LS-DYNA's L_e / sqrt((K + 4G/3)/rho) (tests/stable_time_step_small_bodies.rs).
 /// For a parallelepiped of edges a_i the uniform normal strains u = eps . x have
 ///   omega^2 = max eig (4/rho) (lambda w w^T + 2 mu diag(w_i^2)),  w_i = 1/a_i,
-/// which Weyl's inequality bounds by (4/rho) (lambda |w|^2 + 2 mu max w_i^2); the shear and
-/// hourglass modes are slower (the shear by 16 mu / (rho (a_j^2 + a_k^2)) <= 8 mu max w^2 / rho,
-/// the physical form's bending by (4/3) E' / (rho a^2), E' <= lambda + 2 mu). Central
-/// differences need omega dt <= 2, so dt = 1 / sqrt(S / rho), S = lambda |w|^2 + 2 mu max w^2,
-/// written as L_e / c with c = a_min sqrt(S / rho): for a parallelepiped L_e = a_min, and a
-/// distorted brick keeps LS-DYNA's reduction by L_e = V / A_max. For a cube c^2 = 3K / rho, the
-/// breathing mode; for the flat bricks of the Uikku sheet (0.8 x 0.8 x 0.52 m) the step is 1.18
-/// times the cube's bound, for 2 x 2 x 0.52 m 1.35 times.
+/// which Weyl's inequality bounds by (4/rho) (lambda |w|^2 + 2 mu max w_i^2). A uniform shear
+/// with its rotation free (u_j = p x_k, u_k = q x_j, strain energy (1/2) V mu (p + q)^2, modal
+/// masses m a_k^2 / 4 and m a_j^2 / 4) has omega^2 = (4 mu / rho) (w_j^2 + w_k^2), at most the
+/// normal bound's 2 mu max w^2 term; the hourglass modes are slower (the physical form's bending
+/// by (4/3) E' / (rho a^2), E' <= lambda + 2 mu). Central differences need omega dt <= 2, so
+/// dt = 1 / sqrt(S / rho), S = lambda |w|^2 + 2 mu max w^2, written as L_e / c with
+/// c = a_min sqrt(S / rho): for a parallelepiped L_e = a_min, and a distorted brick keeps
+/// LS-DYNA's reduction by L_e = V / A_max. For a cube c^2 = 3K / rho, the breathing mode; for
+/// the flat bricks of the Uikku sheet (0.8 x 0.8 x 0.52 m) the step is 1.18 times the cube's
+/// bound, for 2 x 2 x 0.52 m 1.35 times.
+/// With the zeta stretch's inertia raised by the factor s (`fe::thickness_inertia`: the modal
+/// mass of eps_zeta times s, the other uniform strains and the shears unchanged) the normal
+/// strains' problem is the same with w_zeta^2 / s in place of w_zeta^2, and the shear across
+/// the thickness, mu (w_zeta^2 + w_max^2) with the unscaled w, can then be the faster: S is the
+/// larger of the two. For the Uikku sheet's bricks at s = 8 the step is 1.43 times as long, set
+/// by their normal strains (20.5 against 11.6 GPa/m^2 for the seed 002 ice); for 2 x 2 x 0.52 m
+/// bricks 1.93 times, set by the shear (8.7 against 5.7 GPa/m^2).
 #[inline]
-fn free_brick_speed((lambda, mu): (f64, f64), rho: f64, edges: [f64; 3]) -> f64 {
+fn free_brick_speed((lambda, mu): (f64, f64), rho: f64, edges: [f64; 3], zeta_inertia: f64) -> f64 {
     let w2 = edges.map(|a| 1.0 / (a * a));
-    let stiffness = lambda.max(0.0) * (w2[0] + w2[1] + w2[2]) + 2.0 * mu * w2[0].max(w2[1]).max(w2[2]);
+    let mut scaled = w2;
+    scaled[2] /= zeta_inertia;
+    let normal = lambda.max(0.0) * (scaled[0] + scaled[1] + scaled[2]) + 2.0 * mu * scaled[0].max(scaled[1]).max(scaled[2]);
+    let largest_two = w2[0] + w2[1] + w2[2] - w2[0].min(w2[1]).min(w2[2]);
+    let stiffness = normal.max(mu * largest_two);
     let a_min = edges[0].min(edges[1]).min(edges[2]);
     a_min * (stiffness / rho).sqrt()
 }

@@ -69,6 +69,9 @@ pub struct Model {
     pub kernel: KernelParams,
     /// Fraction of the Courant limit used as the step (0.9: LS-DYNA TSSFAC default).
     pub time_step_scale: f64,
+    /// Factor on the inertia of each brick's stretching along its natural zeta edges (1: plain
+    /// lumped mass; `fe::thickness_inertia`, `fe.sheet.thickness_inertia`).
+    pub thickness_inertia: f64,
     /// Body acceleration (gravity), m/s^2.
     pub gravity: Vec3,
     pub water: Option<Water>,
@@ -91,6 +94,7 @@ impl Model {
             density,
             kernel,
             time_step_scale: 0.9,
+            thickness_inertia: 1.0,
             gravity: [0.0; 3],
             water: None,
             velocity_bcs: Vec::new(),

@@ -436,6 +436,7 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
             drag_coefficient: case.water.drag_coefficient,
         }),
         velocity_bcs,
+        thickness_inertia: case.fe.sheet.thickness_inertia,
         ..ice_model(case, mesh)
     };
     // Penetration searched to one layer: a hull point under the sheet is never taken to be

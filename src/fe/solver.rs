@@ -21,6 +21,7 @@ use crate::fe::model::{MaterialModel, Model};
 use crate::fe::rigid::RigidBody;
 use crate::fe::self_contact::{SelfContact, SelfContactParams};
 use crate::fe::separation::{self, Separation};
+use crate::fe::thickness_inertia::ThicknessInertia;
 
 /// Why a run stopped early.
 #[derive(Debug, Clone, PartialEq)]
@@ -94,6 +95,10 @@ pub struct Simulation {
     /// The step about to be taken, dt(n+1/2).
     pub dt: f64,
     pub dt_initial: f64,
+    /// The step of the penalty stiffnesses k = f m / dt^2 (rigid, ice-ice and crack-closure
+    /// contact): the initial step of the lumped mass alone, so that the contact stiffness does
+    /// not follow the added thickness inertia (`fe::thickness_inertia`). Rebuilt from the case.
+    pub penalty_dt: f64,
     pub steps: u64,
     pub energy: Energies,
     pub watchdog: Watchdog,
@@ -156,6 +161,8 @@ pub struct Simulation {
     reaction: Vec<Vec3>,
     /// Per node and component: index of the prescribing BC, or u32::MAX.
     prescribed: Vec<[u32; 3]>,
+    /// The added inertia of the bricks' thickness stretch (`model.thickness_inertia` > 1).
+    thickness_inertia: Option<ThicknessInertia>,
     /// Shared so that `step` can run the whole step on a worker of the pool: the parallel
     /// loops inside it then start there, without handing each one over from this thread.
     pool: std::sync::Arc<rayon::ThreadPool>,
@@ -211,6 +218,7 @@ impl Simulation {
             time: 0.0,
             dt: 0.0,
             dt_initial: 0.0,
+            penalty_dt: 0.0,
             steps: 0,
             energy: Energies::default(),
             watchdog: Watchdog::default(),
@@ -251,14 +259,21 @@ impl Simulation {
             f_int: vec![[0.0; 3]; n_nodes],
             reaction: vec![[0.0; 3]; n_nodes],
             prescribed,
+            thickness_inertia: None,
             pool,
             model,
         };
         sim.apply_velocity_bcs(0.0);
         sim.rebuild_exterior();
-        // Forces at t = 0 (zero increments), the first acceleration and the first step.
-        let (dt_min, _) = sim.forces(0.0).map_err(|e| crate::fe::mesh::MeshError(e.to_string()))?;
-        sim.dt = sim.model.time_step_scale * dt_min;
+        sim.rebuild_thickness_inertia();
+        // Forces at t = 0 (zero increments), the first acceleration and the first step; with
+        // added thickness inertia, first the step of the lumped mass (`penalty_dt`).
+        let at_rest = |sim: &mut Simulation| sim.forces(0.0).map(|(dt, _)| sim.model.time_step_scale * dt).map_err(|e| crate::fe::mesh::MeshError(e.to_string()));
+        let s = sim.model.thickness_inertia;
+        sim.model.thickness_inertia = 1.0;
+        sim.penalty_dt = at_rest(&mut sim)?;
+        sim.model.thickness_inertia = s;
+        sim.dt = if s > 1.0 { at_rest(&mut sim)? } else { sim.penalty_dt };
         sim.dt_initial = sim.dt;
         sim.energy.kinetic = sim.kinetic_energy();
         sim.energy.initial_kinetic = sim.energy.kinetic;
@@ -388,6 +403,10 @@ impl Simulation {
         self.energy.external_work = self.work_on_ice - self.work_contact_on_ice + self.work_drivers;
         self.energy.kinetic = partial.iter().map(|p| p.2).sum();
         self.energy.kinetic_lag = partial.iter().map(|p| p.3).sum();
+        if let Some(ti) = &self.thickness_inertia {
+            self.energy.kinetic += self.pool.install(|| ti.kinetic_energy_at_solve(&self.v));
+            self.energy.kinetic_lag += ti.kinetic_lag(dt);
+        }
         self.steps += 1;
         self.energy.update_scale();
         self.dt = self.model.time_step_scale * dt_min;
@@ -489,6 +508,11 @@ impl Simulation {
                 },
             )
         });
+        if let Some(ti) = &mut self.thickness_inertia {
+            let prescribed = &self.prescribed;
+            let free = |n: usize, d: usize| prescribed[n][d] == FREE;
+            self.pool.install(|| ti.solve(&self.x, &self.mass, free, &mut self.a, &mut self.reaction, &mut self.f_ext));
+        }
         for (b, bc) in self.model.velocity_bcs.iter().enumerate() {
             let mut total = [0.0; 3];
             for &n in &bc.nodes {
@@ -522,7 +546,7 @@ impl Simulation {
                 volume: &self.node_volume,
                 bulk_modulus: self.model.material.as_dyn().bulk_modulus(),
                 dt,
-                dt_initial: self.dt_initial,
+                dt_initial: self.penalty_dt,
                 revealing,
             };
             let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c], &mut self.clearance[c]));
@@ -543,7 +567,7 @@ impl Simulation {
             }
             // Rigid vertices that entered the ice between its nodes.
             let vertex_hits = self.pool.install(|| {
-                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.surface_nodes, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.dt_initial, revealing, &mut self.vertex_reference[c])
+                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.surface_nodes, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.penalty_dt, revealing, &mut self.vertex_reference[c])
             });
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
@@ -597,7 +621,7 @@ impl Simulation {
         let Some((params, sc)) = self.self_contact.as_mut() else { return };
         let (nodes, faces, hexes) = (&self.surface_nodes, &self.exterior, &self.model.mesh.hexes);
         let family = &self.family;
-        let pens = self.pool.install(|| sc.penetrations(params, nodes, faces, hexes, family, &self.x, &self.v, &self.mass, dt, self.dt_initial, revealing));
+        let pens = self.pool.install(|| sc.penetrations(params, nodes, faces, hexes, family, &self.x, &self.v, &self.mass, dt, self.penalty_dt, revealing));
         self.self_contact_nodes = pens.len();
         for p in pens {
             let n = p.node as usize;
@@ -611,7 +635,7 @@ impl Simulation {
         }
         let elements = &self.elements;
         let alive = |e: u32| elements[e as usize].alive;
-        let closures = separation::closure_forces(&mut self.separation, hexes, alive, &self.x, &self.v, &self.mass, params, dt, self.dt_initial);
+        let closures = separation::closure_forces(&mut self.separation, hexes, alive, &self.x, &self.v, &self.mass, params, dt, self.penalty_dt);
         for c in closures {
             for (n, f) in [(c.b as usize, c.force), (c.a as usize, c.force.map(|q| -q))] {
                 self.f_contact[n] = hex8::add(self.f_contact[n], f);
@@ -630,10 +654,11 @@ impl Simulation {
         let buoyancy = &mut self.element_buoyancy;
         let events = (&mut self.element_event[..], &mut self.tension_normal[..]);
         let material = self.model.material;
+        let kernel = (kernel, self.model.thickness_inertia);
         self.pool.install(|| match material {
-            MaterialModel::Elastic(m) => element_loop(&m, &kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events),
+            MaterialModel::Elastic(m) => element_loop(&m, kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events),
             MaterialModel::ElasticPlasticFailure(m) => {
-                element_loop(&m, &kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events)
+                element_loop(&m, kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events)
             }
         })
     }
@@ -653,6 +678,12 @@ impl Simulation {
         }
         if any {
             self.rebuild_exterior();
+            // The deleted bricks' added thickness inertia goes with them: its kinetic energy
+            // (at the half-step velocities) counts as eroded.
+            let before = self.thickness_inertia.as_ref().map_or(0.0, |ti| ti.kinetic_energy(&self.x, &self.v));
+            self.rebuild_thickness_inertia();
+            let after = self.thickness_inertia.as_ref().map_or(0.0, |ti| ti.kinetic_energy(&self.x, &self.v));
+            self.energy.eroded += before - after;
         }
     }
 
@@ -765,6 +796,19 @@ impl Simulation {
         self.element_faces = faces_of_elements(&self.faces, self.elements.len());
         self.separation.parents.extend_from_slice(parents);
         self.rebuild_exterior();
+        self.rebuild_thickness_inertia();
+    }
+
+    /// The added thickness inertia of the live bricks on the current connectivity
+    /// (`fe::thickness_inertia`); none at factor 1.
+    pub(crate) fn rebuild_thickness_inertia(&mut self) {
+        let s = self.model.thickness_inertia;
+        self.thickness_inertia = (s > 1.0).then(|| {
+            let element_mass: Vec<f64> = self.elements.iter().map(|e| e.mass).collect();
+            let alive: Vec<bool> = self.elements.iter().map(|e| e.alive).collect();
+            let prescribed = &self.prescribed;
+            ThicknessInertia::new(s, &self.model.mesh.hexes, &element_mass, &alive, &self.mass, |n, d| prescribed[n][d] == FREE)
+        });
     }
 
     fn rebuild_exterior(&mut self) {
@@ -832,13 +876,15 @@ impl Simulation {
     }
 
     pub fn kinetic_energy(&self) -> f64 {
-        self.v.iter().zip(&self.mass).map(|(v, m)| 0.5 * m * hex8::dot(*v, *v)).sum()
+        let added = self.thickness_inertia.as_ref().map_or(0.0, |ti| ti.kinetic_energy(&self.x, &self.v));
+        self.v.iter().zip(&self.mass).map(|(v, m)| 0.5 * m * hex8::dot(*v, *v)).sum::<f64>() + added
     }
 
-    /// (1/8) sum m dt^2 |a|^2 over the free degrees of freedom (`fe::energy` header).
+    /// (1/8) dt^2 a^T M a over the free degrees of freedom (`fe::energy` header).
     fn kinetic_lag(&self, dt: f64) -> f64 {
         let free = |n: usize| (0..3).filter(move |&d| self.prescribed[n][d] == FREE);
-        (0..self.x.len()).map(|n| free(n).map(|d| 0.125 * self.mass[n] * (dt * self.a[n][d]).powi(2)).sum::<f64>()).sum()
+        let added = self.thickness_inertia.as_ref().map_or(0.0, |ti| ti.kinetic_lag(dt));
+        (0..self.x.len()).map(|n| free(n).map(|d| 0.125 * self.mass[n] * (dt * self.a[n][d]).powi(2)).sum::<f64>()).sum::<f64>() + added
     }
 
     fn first_non_finite_node(&self) -> usize {
@@ -870,7 +916,7 @@ impl Simulation {
 #[allow(clippy::too_many_arguments)]
 fn element_loop<M: Material>(
     mat: &M,
-    kernel: &element::KernelParams,
+    (kernel, zeta_inertia): (element::KernelParams, f64),
     water: Option<&crate::fe::water::Water>,
     mesh: &crate::fe::mesh::Mesh,
     x: &[Vec3],
@@ -897,7 +943,7 @@ fn element_loop<M: Material>(
                 let hex = &mesh.hexes[e];
                 let xe: [Vec3; 8] = std::array::from_fn(|k| x[hex[k] as usize]);
                 let ve: [Vec3; 8] = std::array::from_fn(|k| v[hex[k] as usize]);
-                let (dt_e, event) = element::step(mat, kernel, &xe, &ve, dt, st, f);
+                let (dt_e, event) = element::step(mat, &kernel, zeta_inertia, &xe, &ve, dt, st, f);
                 // An eroded element's mass stays on its nodes (LS-DYNA erosion), and so does its
                 // buoyancy: the crushed ice still floats (docs/fe-model.md, "Water").
                 *b = match water {

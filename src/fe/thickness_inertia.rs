@@ -1,0 +1,385 @@
+//! Selective mass scaling of the bricks' thickness stretch (`fe.sheet.thickness_inertia`).
+//!
+//! The stable step of a flat brick (the Uikku sheet's 0.8 x 0.8 x 0.52 m) is set by the
+//! stretching of its short edges: the through-thickness compression mode, at c / a_zeta. Plate
+//! bending does not stretch the thickness, so this mode carries no physics of the problem and
+//! only shortens the step. Selective mass scaling (Olovsson, Simonsson & Unosson 2005, IJNME
+//! 63:1436; LS-DYNA IMSCL) adds inertia to chosen deformation modes alone: here, to each
+//! brick's four edges along its natural zeta direction, the kinetic energy
+//!   T_s = 1/2 sum_edges gamma (e . (v_j - v_i))^2,  gamma = (s - 1) m_e / 16 per brick and edge,
+//! with e the edge's current unit vector and s the factor. T_s vanishes for every rigid motion
+//! (a rigid motion does not stretch an edge) and for every deformation that keeps the edge
+//! lengths (bending, shear, in-plane strain): the translational and rotational inertia, hence
+//! the plate's dynamics and the weight against buoyancy, are those of the lumped mass. For a
+//! brick's uniform strain epsilon_zeta it multiplies the modal mass by s, which the element's
+//! step accounts for (`element::free_brick_speed`): the sheet's step grows by up to 1.43 times
+//! at s = 8 for 0.8 x 0.8 x 0.52 m bricks.
+//!
+//! The mass matrix M = M_lumped + sum gamma b b^T, b = e (x) (delta_j - delta_i), couples the
+//! two nodes of each edge. With every edge's "inertial force" s_e = gamma e . (a_j - a_i) as
+//! the unknown, M a = f becomes a small symmetric positive system per group of edges that
+//! share nodes (a column of the sheet: one edge per layer):
+//!   s_e / gamma_e + sum_f s_f sum_{n in e and f} sign_e(n) sign_f(n) (e . P_n f_dir) / m_n
+//!     = e . (a0_j - a0_i),
+//! a0 = f / m the lumped acceleration (the prescribed value on supported components, P_n the
+//! projection on the node's free components); then a_n = a0_n - sum_e sign_e(n) s_e P_n e / m_n
+//! and the support reaction of a prescribed component gains sum_e sign_e(n) s_e e. The mass
+//! follows the edges' directions; the terms of its rate of change (quadratic in the stretch
+//! rates, zero for rigid motions) are left out.
+
+use rayon::prelude::*;
+
+use crate::fe::hex8::{self, Vec3};
+
+/// The added thickness inertia of a mesh: its edges, their coefficients and the groups of edges
+/// that share nodes.
+#[derive(Debug, Clone, Default)]
+pub struct ThicknessInertia {
+    /// (i, j): the edge from node i (zeta = -1) to node j (zeta = +1).
+    edges: Vec<[u32; 2]>,
+    gamma: Vec<f64>,
+    /// Edge ranges of the groups: edges are stored group after group.
+    groups: Vec<std::ops::Range<usize>>,
+    /// Per group (same order, flat), the terms of its matrix beyond 1 / gamma: the pair of
+    /// edges (p, q, local), and at their shared node sign_p sign_q P_n / m_n per component.
+    couplings: Vec<Coupling>,
+    coupling_ranges: Vec<std::ops::Range<usize>>,
+    /// Per node, the edges at it and the node's sign in them (+1 for j, -1 for i), CSR.
+    node_offsets: Vec<u32>,
+    node_edges: Vec<(u32, f64)>,
+    /// Inertial force of each edge in the last solve (for the kinetic-energy lag).
+    force: Vec<f64>,
+    /// Current unit vector of each edge (scratch of `solve`).
+    direction: Vec<Vec3>,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Coupling {
+    p: u8,
+    q: u8,
+    weight: Vec3,
+}
+
+/// Brick edges along the natural zeta direction: node k to node k + 4 (`hex8::NATURAL`).
+const ZETA_EDGES: [(usize, usize); 4] = [(0, 4), (1, 5), (2, 6), (3, 7)];
+
+impl ThicknessInertia {
+    /// The edges of the live bricks with factor `s` (> 1) on their element masses
+    /// `element_mass`, for nodes of lumped mass `mass` whose component d is free where
+    /// `free(n, d)`. Edges shared by several bricks sum their coefficients in element order.
+    pub fn new(s: f64, hexes: &[[u32; 8]], element_mass: &[f64], alive: &[bool], mass: &[f64], free: impl Fn(usize, usize) -> bool) -> Self {
+        let n_nodes = mass.len();
+        let mut index = std::collections::HashMap::new();
+        let (mut edges, mut gamma): (Vec<[u32; 2]>, Vec<f64>) = (Vec::new(), Vec::new());
+        for (e, hex) in hexes.iter().enumerate() {
+            if !alive[e] {
+                continue;
+            }
+            for (lo, hi) in ZETA_EDGES {
+                let (i, j) = (hex[lo], hex[hi]);
+                let key = (i.min(j), i.max(j));
+                let id = *index.entry(key).or_insert_with(|| {
+                    edges.push([i, j]);
+                    gamma.push(0.0);
+                    edges.len() - 1
+                });
+                gamma[id] += (s - 1.0) * element_mass[e] / 16.0;
+            }
+        }
+        // Groups: edges joined through shared nodes (union-find on the nodes).
+        let mut parent: Vec<u32> = (0..n_nodes as u32).collect();
+        fn root(parent: &mut [u32], mut n: u32) -> u32 {
+            while parent[n as usize] != n {
+                parent[n as usize] = parent[parent[n as usize] as usize];
+                n = parent[n as usize];
+            }
+            n
+        }
+        for &[i, j] in &edges {
+            let (a, b) = (root(&mut parent, i), root(&mut parent, j));
+            if a != b {
+                parent[a.max(b) as usize] = a.min(b);
+            }
+        }
+        let mut order: Vec<usize> = (0..edges.len()).collect();
+        let group_of: Vec<u32> = edges.iter().map(|&[i, _]| root(&mut parent, i)).collect();
+        order.sort_by_key(|&k| (group_of[k], k));
+        let edges: Vec<[u32; 2]> = order.iter().map(|&k| edges[k]).collect();
+        let gamma: Vec<f64> = order.iter().map(|&k| gamma[k]).collect();
+        let mut groups = Vec::new();
+        let mut start = 0;
+        for k in 1..=order.len() {
+            if k == order.len() || group_of[order[k]] != group_of[order[start]] {
+                groups.push(start..k);
+                start = k;
+            }
+        }
+        let mut count = vec![0u32; n_nodes + 1];
+        for &[i, j] in &edges {
+            count[i as usize + 1] += 1;
+            count[j as usize + 1] += 1;
+        }
+        for n in 0..n_nodes {
+            count[n + 1] += count[n];
+        }
+        let mut fill = count.clone();
+        let mut node_edges = vec![(0u32, 0.0); 2 * edges.len()];
+        for (k, &[i, j]) in edges.iter().enumerate() {
+            for (n, sign) in [(i, -1.0), (j, 1.0)] {
+                node_edges[fill[n as usize] as usize] = (k as u32, sign);
+                fill[n as usize] += 1;
+            }
+        }
+        let (mut couplings, mut coupling_ranges) = (Vec::new(), Vec::new());
+        for g in &groups {
+            let start = couplings.len();
+            for (p, k) in g.clone().enumerate() {
+                for (q, l) in g.clone().enumerate() {
+                    for (node_k, sign_k) in [(edges[k][0], -1.0), (edges[k][1], 1.0)] {
+                        for (node_l, sign_l) in [(edges[l][0], -1.0), (edges[l][1], 1.0)] {
+                            if node_k == node_l {
+                                let n = node_k as usize;
+                                let weight = std::array::from_fn(|d| if free(n, d) { sign_k * sign_l / mass[n] } else { 0.0 });
+                                couplings.push(Coupling { p: p as u8, q: q as u8, weight });
+                            }
+                        }
+                    }
+                }
+            }
+            coupling_ranges.push(start..couplings.len());
+        }
+        let force = vec![0.0; edges.len()];
+        ThicknessInertia { edges, gamma, groups, couplings, coupling_ranges, node_offsets: count, node_edges, force, direction: Vec::new() }
+    }
+
+    /// Solves M a = f for the accelerations, given the lumped ones `a` (f / m on free
+    /// components, the prescribed value on supported ones; `free[n][d]`): corrects `a` in
+    /// place and adds the edges' inertial forces to the `reaction` of supported components and
+    /// to `f_ext` (which holds the reactions as external forces).
+    pub fn solve(&mut self, x: &[Vec3], mass: &[f64], free: impl Fn(usize, usize) -> bool + Sync, a: &mut [Vec3], reaction: &mut [Vec3], f_ext: &mut [Vec3]) {
+        const GROUPS_PER_TASK: usize = 512;
+        let (edges, gamma, couplings, a_lumped) = (&self.edges, &self.gamma, &self.couplings, &*a);
+        self.direction.resize(edges.len(), [0.0; 3]);
+        self.force.resize(edges.len(), 0.0);
+        // Tasks of whole groups; their edges are contiguous, so each task owns its slices.
+        let (mut directions, mut forces): (&mut [Vec3], &mut [f64]) = (&mut self.direction, &mut self.force);
+        let mut tasks = Vec::with_capacity(self.groups.len() / GROUPS_PER_TASK + 1);
+        for (groups, ranges) in self.groups.chunks(GROUPS_PER_TASK).zip(self.coupling_ranges.chunks(GROUPS_PER_TASK)) {
+            let len = groups[groups.len() - 1].end - groups[0].start;
+            let (d, d_rest) = std::mem::take(&mut directions).split_at_mut(len);
+            let (f, f_rest) = std::mem::take(&mut forces).split_at_mut(len);
+            (directions, forces) = (d_rest, f_rest);
+            tasks.push((groups, ranges, d, f));
+        }
+        tasks.into_par_iter().for_each(|(groups, ranges, d, f)| {
+            let base = groups[0].start;
+            for (g, c) in groups.iter().zip(ranges) {
+                let local = g.start - base..g.end - base;
+                solve_group(g.clone(), edges, gamma, x, &couplings[c.clone()], a_lumped, &mut d[local.clone()], &mut f[local]);
+            }
+        });
+        let direction = &self.direction;
+        let (offsets, node_edges, force) = (&self.node_offsets, &self.node_edges, &self.force);
+        a.par_iter_mut().zip(reaction.par_iter_mut()).zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, ((a, r), fe))| {
+            for &(k, sign) in &node_edges[offsets[n] as usize..offsets[n + 1] as usize] {
+                let e = direction[k as usize];
+                for d in 0..3 {
+                    let f = sign * force[k as usize] * e[d];
+                    if free(n, d) {
+                        a[d] -= f / mass[n];
+                    } else {
+                        r[d] += f;
+                        fe[d] += f;
+                    }
+                }
+            }
+        });
+    }
+
+    /// 1/2 sum gamma (e . (v_j - v_i))^2 at the positions `x`.
+    pub fn kinetic_energy(&self, x: &[Vec3], v: &[Vec3]) -> f64 {
+        self.edges.iter().zip(&self.gamma).map(|(&[i, j], g)| 0.5 * g * stretch_rate(x, v, i, j).powi(2)).sum()
+    }
+
+    /// The same at the positions of the last `solve` (its edge directions), in parallel and in
+    /// fixed chunks, so that the sum does not depend on the thread count.
+    pub fn kinetic_energy_at_solve(&self, v: &[Vec3]) -> f64 {
+        const CHUNK: usize = 4096;
+        let partial: Vec<f64> = self
+            .edges
+            .par_chunks(CHUNK)
+            .zip(self.gamma.par_chunks(CHUNK))
+            .zip(self.direction.par_chunks(CHUNK))
+            .map(|((edges, gamma), dirs)| {
+                let each = edges.iter().zip(gamma).zip(dirs);
+                each.map(|((&[i, j], g), e)| 0.5 * g * hex8::dot(*e, hex8::sub(v[j as usize], v[i as usize])).powi(2)).sum::<f64>()
+            })
+            .collect();
+        partial.iter().sum()
+    }
+
+    /// (1/8) dt^2 sum gamma (e . (a_j - a_i))^2 of the last solve (`fe::energy` header).
+    pub fn kinetic_lag(&self, dt: f64) -> f64 {
+        self.force.iter().zip(&self.gamma).map(|(s, g)| 0.125 * dt * dt * s * s / g).sum()
+    }
+}
+
+/// e . (v_j - v_i) for the edge i -> j.
+fn stretch_rate(x: &[Vec3], v: &[Vec3], i: u32, j: u32) -> f64 {
+    let e = unit(hex8::sub(x[j as usize], x[i as usize]));
+    hex8::dot(e, hex8::sub(v[j as usize], v[i as usize]))
+}
+
+fn unit(u: Vec3) -> Vec3 {
+    let inv = 1.0 / hex8::dot(u, u).sqrt();
+    u.map(|c| c * inv)
+}
+
+/// One group's edge directions and inertial forces (into `direction` and `force`): the dense
+/// system of the module header, solved in closed form up to two edges (a column of the
+/// two-layer sheet) and by Cholesky beyond (on the stack up to `SMALL` edges).
+#[allow(clippy::too_many_arguments)]
+fn solve_group(
+    group: std::ops::Range<usize>,
+    edges: &[[u32; 2]],
+    gamma: &[f64],
+    x: &[Vec3],
+    couplings: &[Coupling],
+    a: &[Vec3],
+    direction: &mut [Vec3],
+    force: &mut [f64],
+) {
+    const SMALL: usize = 4;
+    let n = group.len();
+    let (mut m_small, mut heap) = ([0.0; SMALL * SMALL], Vec::new());
+    let m: &mut [f64] = if n <= SMALL {
+        &mut m_small[..n * n]
+    } else {
+        heap.resize(n * n, 0.0);
+        &mut heap
+    };
+    let rhs = force;
+    for (p, k) in group.clone().enumerate() {
+        let [i, j] = edges[k];
+        direction[p] = unit(hex8::sub(x[j as usize], x[i as usize]));
+        rhs[p] = hex8::dot(direction[p], hex8::sub(a[j as usize], a[i as usize]));
+        m[p * n + p] = 1.0 / gamma[k];
+    }
+    for c in couplings {
+        let (p, q) = (c.p as usize, c.q as usize);
+        let (u, w) = (direction[p], direction[q]);
+        m[p * n + q] += u[0] * w[0] * c.weight[0] + u[1] * w[1] * c.weight[1] + u[2] * w[2] * c.weight[2];
+    }
+    match n {
+        1 => rhs[0] /= m[0],
+        2 => {
+            let det = m[0] * m[3] - m[1] * m[2];
+            let (b0, b1) = (rhs[0], rhs[1]);
+            rhs[0] = (m[3] * b0 - m[1] * b1) / det;
+            rhs[1] = (m[0] * b1 - m[2] * b0) / det;
+        }
+        _ => cholesky_solve(m, rhs, n),
+    }
+}
+
+/// Solves the symmetric positive definite n x n system in place (row-major `m`; `b` becomes x).
+fn cholesky_solve(m: &mut [f64], b: &mut [f64], n: usize) {
+    for j in 0..n {
+        let mut d = m[j * n + j];
+        for k in 0..j {
+            d -= m[j * n + k] * m[j * n + k];
+        }
+        let d = d.sqrt();
+        m[j * n + j] = d;
+        for i in j + 1..n {
+            let mut s = m[i * n + j];
+            for k in 0..j {
+                s -= m[i * n + k] * m[j * n + k];
+            }
+            m[i * n + j] = s / d;
+        }
+    }
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= m[i * n + k] * b[k];
+        }
+        b[i] = s / m[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in i + 1..n {
+            s -= m[k * n + i] * b[k];
+        }
+        b[i] = s / m[i * n + i];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two stacked unit bricks (a column of three node layers): the corrected accelerations
+    /// satisfy the full system M a = f, checked against M assembled densely; a uniform force
+    /// field (translation) is not changed by the added inertia.
+    #[test]
+    fn solve_satisfies_the_full_mass_system() {
+        let mesh = crate::fe::mesh::block([0.0; 3], [1.0, 1.0, 2.0], [1, 1, 2]).unwrap();
+        let n = mesh.n_nodes();
+        let mut x = mesh.coords.clone();
+        x[9] = hex8::add(x[9], [0.05, -0.03, 0.1]);
+        let element_mass = vec![800.0, 900.0];
+        let mut mass = vec![0.0; n];
+        for (h, m) in mesh.hexes.iter().zip(&element_mass) {
+            h.iter().for_each(|&k| mass[k as usize] += m / 8.0);
+        }
+        let free = |node: usize, d: usize| !(node == 0 && d == 2);
+        let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, free);
+        assert_eq!((ti.edges.len(), ti.groups.len()), (8, 4));
+        let f: Vec<Vec3> = (0..n).map(|k| [(k as f64).sin(), (2.0 * k as f64).cos(), 0.3 * k as f64 - 1.0]).collect();
+        let mut a: Vec<Vec3> = (0..n).map(|k| if k == 0 { [f[0][0] / mass[0], f[0][1] / mass[0], 0.0] } else { f[k].map(|c| c / mass[k]) }).collect();
+        let mut reaction = vec![[0.0; 3]; n];
+        reaction[0][2] = -f[0][2];
+        ti.solve(&x, &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]);
+        // Dense M a, compared with f (+ the reaction on the supported component).
+        let mut ma: Vec<Vec3> = (0..n).map(|k| a[k].map(|c| c * mass[k])).collect();
+        for (&[i, j], g) in ti.edges.iter().zip(&ti.gamma) {
+            let e = unit(hex8::sub(x[j as usize], x[i as usize]));
+            let stretch = hex8::dot(e, hex8::sub(a[j as usize], a[i as usize]));
+            for d in 0..3 {
+                ma[j as usize][d] += g * stretch * e[d];
+                ma[i as usize][d] -= g * stretch * e[d];
+            }
+        }
+        for k in 0..n {
+            for d in 0..3 {
+                let target = f[k][d] + reaction[k][d];
+                assert!((ma[k][d] - target).abs() < 1e-12 * (1.0 + target.abs()), "node {k} {d}: {} vs {target}", ma[k][d]);
+            }
+        }
+        assert_eq!(a[0][2], 0.0);
+        // A translation field: lumped accelerations equal, no stretch, nothing changes.
+        let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
+        let mut a: Vec<Vec3> = vec![[0.1, -0.2, 0.3]; n];
+        let before = a.clone();
+        ti.solve(&x, &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
+        for (u, w) in a.iter().zip(&before) {
+            assert!((0..3).all(|d| (u[d] - w[d]).abs() < 1e-15));
+        }
+    }
+
+    /// A rigid rotation stretches no edge: no added kinetic energy.
+    #[test]
+    fn rigid_rotation_carries_no_added_kinetic_energy() {
+        let mesh = crate::fe::mesh::block([0.0; 3], [2.0, 1.0, 0.5], [2, 1, 1]).unwrap();
+        let n = mesh.n_nodes();
+        let ti = ThicknessInertia::new(8.0, &mesh.hexes, &[100.0, 100.0], &[true, true], &vec![25.0; n], |_, _| true);
+        let omega = [0.3, -1.1, 0.7];
+        let v: Vec<Vec3> = mesh.coords.iter().map(|&p| hex8::cross(omega, p)).collect();
+        assert!(ti.kinetic_energy(&mesh.coords, &v).abs() < 1e-25);
+        let stretch: Vec<Vec3> = mesh.coords.iter().map(|p| [0.0, 0.0, p[2]]).collect();
+        // Uniform thickness strain rate 1/s: each of the 6 edges stretches at 0.5 m/s.
+        let gammas: f64 = ti.gamma.iter().sum();
+        assert!((ti.kinetic_energy(&mesh.coords, &stretch) - 0.5 * gammas * 0.25).abs() < 1e-12);
+    }
+}
