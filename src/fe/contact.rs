@@ -41,10 +41,14 @@
 
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
-use rayon::prelude::*;
-
 use crate::fe::hex8::{add, dot, sub, Vec3};
 use crate::fe::rigid::RigidBody;
+use crate::fe::team::Team;
+
+/// Nodes, faces or vertices a task of the parallel passes.
+const TASK: usize = 1024;
+/// Hull vertices a task of the vertex pass's box test (a few nanoseconds each).
+const VERTEX_TASK: usize = 4096;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PenaltyStiffness {
@@ -104,6 +108,8 @@ pub struct ContactInput<'a> {
     pub dt_initial: f64,
     /// Nodes have split (discrete cracks): depth jumps are revealed (module header).
     pub revealing: bool,
+    /// The threads of the parallel passes.
+    pub team: &'a Team,
 }
 
 /// Revealed-penetration state of one node or vertex in contact (module header).
@@ -133,7 +139,8 @@ pub(crate) fn pushing_depth(state: &mut Option<Revealed>, depth: f64, approach: 
 
 /// Contact forces on the candidate nodes of one interface. `tangential` holds the friction
 /// state (elastic tangential force) per node and `reference` the revealed depth (module header);
-/// both are updated. Returns one entry per input node.
+/// both are updated. Returns the nodes the body's surface holds within its search band, with
+/// their contact (depth > 0 where they push), in input order.
 pub fn rigid_contact(
     c: &RigidContact,
     body: &RigidBody,
@@ -141,14 +148,15 @@ pub fn rigid_contact(
     tangential: &mut [Vec3],
     reference: &mut [Option<Revealed>],
     clearance: &mut [Clearance],
-) -> Vec<NodeContact> {
+) -> Vec<(u32, NodeContact)> {
     let (lo, hi) = body.world_aabb(c.search_depth);
     let inside_box = |p: &Vec3| (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d]);
-    let known = &*clearance;
-    inp.nodes
-        .par_iter()
-        .map(|&n| {
-            let n = n as usize;
+    let (known, friction_state, depth_state) = (&*clearance, &*tangential, &*reference);
+    // In parallel, only the nodes with something to do: those measured again (new clearance),
+    // those in the band (a hit), and those leaving it with a contact history to clear.
+    let pieces: Vec<&[u32]> = inp.nodes.chunks(TASK).collect();
+    let probed = inp.team.map(pieces, |nodes| {
+        let probe = |n: usize| {
             let p = inp.x[n];
             if !inside_box(&p) {
                 return (n, None, None);
@@ -160,29 +168,30 @@ pub fn rigid_contact(
             let (hit, measured) = project_node(body, c.search_depth, local);
             let hit = hit.map(|(depth, local_normal, surface_point)| (depth, body.to_world_vector(local_normal), surface_point));
             (n, hit, Some(measured))
-        })
-        .collect::<Vec<_>>()
-        .into_iter()
-        .map(|(n, hit, measured)| {
-            if let Some(m) = measured {
-                clearance[n] = m;
-            }
-            (n, hit)
-        })
-        .map(|(n, hit)| match hit {
+        };
+        let history = |n: usize| friction_state[n] != [0.0; 3] || depth_state[n].is_some();
+        nodes.iter().map(|&n| probe(n as usize)).filter(|(n, hit, measured)| hit.is_some() || measured.is_some() || history(*n)).collect::<Vec<_>>()
+    });
+    let mut contacts = Vec::new();
+    for (n, hit, measured) in probed.into_iter().flatten() {
+        if let Some(m) = measured {
+            clearance[n] = m;
+        }
+        match hit {
             None => {
                 tangential[n] = [0.0; 3];
                 reference[n] = None;
-                NodeContact::default()
             }
             Some((depth, normal, surface_point)) => {
                 // The node moves into the body at -(v_rel . n), n pointing out of the body.
                 let approach = (-dot(sub(inp.v[n], body.velocity_at(inp.x[n])), normal)).max(0.0) * inp.dt;
                 let pushing = pushing_depth(&mut reference[n], depth, approach, true, inp.revealing);
-                NodeContact { depth, surface_point, ..node_force(c, body, inp, n, pushing, normal, &mut tangential[n]) }
+                let contact = NodeContact { depth, surface_point, ..node_force(c, body, inp, n, pushing, normal, &mut tangential[n]) };
+                contacts.push((n as u32, contact));
             }
-        })
-        .collect()
+        }
+    }
+    contacts
 }
 
 /// Skin of the clearance measurement beyond the search depth, m: a node farther than this from
@@ -315,14 +324,27 @@ pub fn rigid_vertices_on_faces(
     dt_initial: f64,
     revealing: bool,
     reference: &mut [Option<Revealed>],
+    team: &Team,
 ) -> Vec<VertexContact> {
     let depth = c.search_depth;
-    // Broad phase: the vertices inside the ice surface's bounding box.
+    // Broad phase: the vertices inside the ice surface's bounding box (min and max are exact
+    // in any order).
+    let pieces: Vec<&[u32]> = surface_nodes.chunks(TASK).collect();
+    let boxes = team.map(pieces, |nodes| {
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for &n in nodes {
+            for d in 0..3 {
+                lo[d] = lo[d].min(x[n as usize][d] - depth);
+                hi[d] = hi[d].max(x[n as usize][d] + depth);
+            }
+        }
+        (lo, hi)
+    });
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for &n in surface_nodes {
+    for (a, b) in boxes {
         for d in 0..3 {
-            lo[d] = lo[d].min(x[n as usize][d] - depth);
-            hi[d] = hi[d].max(x[n as usize][d] + depth);
+            lo[d] = lo[d].min(a[d]);
+            hi[d] = hi[d].max(b[d]);
         }
     }
     let (blo, bhi) = body.world_aabb(0.0);
@@ -333,15 +355,19 @@ pub fn rigid_vertices_on_faces(
     // The body-frame box around the ice's box (a micrometre wider for the round-off of the
     // change of frame) sorts out most vertices before they are moved to the world frame.
     let (llo, lhi) = body.local_aabb_of(lo, hi);
-    let vertices: Vec<(usize, Vec3)> = body
-        .surface
-        .vertices()
-        .iter()
-        .enumerate()
-        .filter(|(_, p)| (0..3).all(|d| p[d] >= llo[d] - 1e-6 && p[d] <= lhi[d] + 1e-6))
-        .map(|(i, p)| (i, add(body.position, body.to_world_vector([p.x, p.y, p.z]))))
-        .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
-        .collect();
+    let all = body.surface.vertices();
+    let pieces: Vec<(usize, &[_])> = all.chunks(VERTEX_TASK).enumerate().collect();
+    let vertices: Vec<(usize, Vec3)> = team
+        .map(pieces, |(c, chunk)| {
+            chunk
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| (0..3).all(|d| p[d] >= llo[d] - 1e-6 && p[d] <= lhi[d] + 1e-6))
+                .map(|(i, p)| (c * VERTEX_TASK + i, add(body.position, body.to_world_vector([p.x, p.y, p.z]))))
+                .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
+                .collect::<Vec<_>>()
+        })
+        .concat();
     if vertices.is_empty() {
         reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
@@ -356,21 +382,18 @@ pub fn rigid_vertices_on_faces(
             vhi[d] = vhi[d].max(w[d] + depth);
         }
     }
-    let near: Vec<crate::fe::mesh::Face> = faces
-        .iter()
-        .filter(|f| {
-            (0..3).all(|d| {
-                let (a, b) = f.nodes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(x[n as usize][d]), b.max(x[n as usize][d])));
-                b >= vlo[d] && a <= vhi[d]
-            })
+    let within_reach = |f: &&crate::fe::mesh::Face| {
+        (0..3).all(|d| {
+            let (a, b) = f.nodes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(x[n as usize][d]), b.max(x[n as usize][d])));
+            b >= vlo[d] && a <= vhi[d]
         })
-        .copied()
-        .collect();
+    };
+    let pieces: Vec<&[crate::fe::mesh::Face]> = faces.chunks(TASK).collect();
+    let near: Vec<crate::fe::mesh::Face> = team.map(pieces, |faces| faces.iter().filter(within_reach).copied().collect::<Vec<_>>()).concat();
     let mut hit = vec![false; reference.len()];
     let grid = crate::fe::self_contact::FaceGrid::new(&near, x, depth, vertices.len());
-    let found: Vec<VertexHit> = vertices
-        .par_iter()
-        .filter_map(|&(i, w)| {
+    let pieces: Vec<&[(usize, Vec3)]> = vertices.chunks(TASK).collect();
+    let found: Vec<VertexHit> = team.map(pieces, |vertices| vertices.iter().filter_map(|&(i, w)| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
             for f in grid.near(w) {
                 let face = &near[f as usize];
@@ -386,9 +409,8 @@ pub fn rigid_vertices_on_faces(
                 }
             }
             best.map(|(d, tri, wts, normal)| (i, w, d, tri, wts, normal))
-        })
-        .collect();
-    // In vertex order (the parallel collect keeps it): deterministic for any thread count.
+        }).collect::<Vec<_>>()).concat();
+    // In vertex order (the pieces come back in order): deterministic for any thread count.
     let contacts = found
         .into_iter()
         .map(|(i, w, d, tri, wts, normal)| {
