@@ -458,7 +458,7 @@ impl Simulation {
         if pass.tension > 0 {
             self.separate();
         }
-        if self.elements.iter().all(|e| !e.alive) {
+        if pass.live == 0 {
             return Err(SolverError::NoLiveElements { time: self.time + dt });
         }
         let t = self.time + dt;
@@ -1006,6 +1006,7 @@ fn element_loop<M: Material>(
                 sum.dt_element = e;
             }
             if st.alive {
+                sum.live += 1;
                 sum.internal += st.internal_energy;
                 sum.hourglass += st.hourglass_energy;
             }
@@ -1042,6 +1043,7 @@ fn element_loop<M: Material>(
         internal: a.internal + b.internal,
         hourglass: a.hourglass + b.hourglass,
         eroded_now: a.eroded_now + b.eroded_now,
+        live: a.live + b.live,
     })
 }
 
@@ -1059,11 +1061,13 @@ struct PassSummary {
     internal: f64,
     hourglass: f64,
     eroded_now: f64,
+    /// Elements alive after the pass.
+    live: usize,
 }
 
 impl Default for PassSummary {
     fn default() -> Self {
-        PassSummary { dt_min: f64::INFINITY, dt_element: 0, inverted: None, failed: 0, tension: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0 }
+        PassSummary { dt_min: f64::INFINITY, dt_element: 0, inverted: None, failed: 0, tension: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0, live: 0 }
     }
 }
 

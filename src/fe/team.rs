@@ -3,13 +3,13 @@
 //! A step of the Uikku sheet has a dozen parallel loops; apart from the element pass each is a
 //! few tens of microseconds of work (a pass over 5,000-10,000 nodes). Handed to rayon one by
 //! one, such a loop ran no faster on 2 threads than on 1 on the 2-vCPU machine of
-//! docs/fe-model.md "Cost": a rayon worker that finds no work goes to sleep within tens of
-//! microseconds and takes as long again to wake. While `Team::keep` holds (a run's whole
+//! docs/architecture.md "Threads": a rayon worker that finds no work goes to sleep within tens
+//! of microseconds and takes as long again to wake. While `Team::keep` holds (a run's whole
 //! stepping loop, `Simulation::on_pool`), every worker of the pool other than the caller polls
 //! instead: it takes the tasks of the loop the caller publishes (`Team::map`) as soon as they
-//! appear, executes other rayon work (the contact passes) in between, and spins when there is
-//! none, giving its core back to the OS after a while of no work. Outside `keep` (tests,
-//! benchmarks that call `step` directly) `map` runs on the pool through rayon.
+//! appear, executes other rayon work in between (the self-contact's rebuilds), and spins when
+//! there is none, giving its core back to the OS after a while of no work. Outside `keep`
+//! (tests that call `step` directly) `map` runs on the pool through rayon.
 //!
 //! Results are the same either way and for any thread count: the tasks are fixed pieces of
 //! the loop and `map` returns their results in task order.
