@@ -59,8 +59,9 @@ pub fn run_fe(elements: usize, steps: u64, threads: usize) -> Result<FeBenchResu
     }
     let start = Instant::now();
     let (steps0, elements0) = (sim.timing.steps_s, sim.timing.elements_s);
-    // As `shipice run` steps: on the pool, its workers polling (`fe::team`).
-    sim.on_pool(|sim| (0..steps).try_for_each(|_| sim.step().map_err(|e| e.to_string())))?;
+    for _ in 0..steps {
+        sim.step().map_err(|e| e.to_string())?;
+    }
     let wall = start.elapsed().as_secs_f64();
     let n_el = sim.elements.len();
     let cycles = n_el as f64 * steps as f64;

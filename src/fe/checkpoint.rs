@@ -274,7 +274,6 @@ impl Simulation {
         self.contact_nodes_in_contact = s.contact_nodes_in_contact;
         self.self_contact_nodes = s.self_contact_nodes;
         self.exterior = s.exterior;
-        self.index_exterior();
         self.contact_nodes = s.contact_nodes;
         self.surface_nodes = s.surface_nodes;
         self.node_area = s.node_area;

@@ -41,14 +41,10 @@
 
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
+use rayon::prelude::*;
+
 use crate::fe::hex8::{add, dot, sub, Vec3};
 use crate::fe::rigid::RigidBody;
-use crate::fe::team::Team;
-
-/// Nodes, faces or vertices a task of the parallel passes.
-const TASK: usize = 1024;
-/// Hull vertices a task of the vertex pass's box test (a few nanoseconds each).
-const VERTEX_TASK: usize = 4096;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PenaltyStiffness {
@@ -108,8 +104,6 @@ pub struct ContactInput<'a> {
     pub dt_initial: f64,
     /// Nodes have split (discrete cracks): depth jumps are revealed (module header).
     pub revealing: bool,
-    /// The threads of the parallel passes.
-    pub team: &'a Team,
 }
 
 /// Revealed-penetration state of one node or vertex in contact (module header).
@@ -152,11 +146,15 @@ pub fn rigid_contact(
     let (lo, hi) = body.world_aabb(c.search_depth);
     let inside_box = |p: &Vec3| (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d]);
     let (known, friction_state, depth_state) = (&*clearance, &*tangential, &*reference);
-    // In parallel, only the nodes with something to do: those measured again (new clearance),
-    // those in the band (a hit), and those leaving it with a contact history to clear.
-    let pieces: Vec<&[u32]> = inp.nodes.chunks(TASK).collect();
-    let probed = inp.team.map(pieces, |nodes| {
-        let probe = |n: usize| {
+    // In parallel; kept are only the nodes with something to do: those measured again (a new
+    // clearance), those in the band (a hit), and those leaving it with a contact history to
+    // clear. The serial part below then does not visit every surface node each step.
+    let history = |n: usize| friction_state[n] != [0.0; 3] || depth_state[n].is_some();
+    let probed: Vec<_> = inp
+        .nodes
+        .par_iter()
+        .map(|&n| {
+            let n = n as usize;
             let p = inp.x[n];
             if !inside_box(&p) {
                 return (n, None, None);
@@ -168,12 +166,11 @@ pub fn rigid_contact(
             let (hit, measured) = project_node(body, c.search_depth, local);
             let hit = hit.map(|(depth, local_normal, surface_point)| (depth, body.to_world_vector(local_normal), surface_point));
             (n, hit, Some(measured))
-        };
-        let history = |n: usize| friction_state[n] != [0.0; 3] || depth_state[n].is_some();
-        nodes.iter().map(|&n| probe(n as usize)).filter(|(n, hit, measured)| hit.is_some() || measured.is_some() || history(*n)).collect::<Vec<_>>()
-    });
+        })
+        .filter(|(n, hit, measured)| hit.is_some() || measured.is_some() || history(*n))
+        .collect();
     let mut contacts = Vec::new();
-    for (n, hit, measured) in probed.into_iter().flatten() {
+    for (n, hit, measured) in probed {
         if let Some(m) = measured {
             clearance[n] = m;
         }
@@ -324,27 +321,14 @@ pub fn rigid_vertices_on_faces(
     dt_initial: f64,
     revealing: bool,
     reference: &mut [Option<Revealed>],
-    team: &Team,
 ) -> Vec<VertexContact> {
     let depth = c.search_depth;
-    // Broad phase: the vertices inside the ice surface's bounding box (min and max are exact
-    // in any order).
-    let pieces: Vec<&[u32]> = surface_nodes.chunks(TASK).collect();
-    let boxes = team.map(pieces, |nodes| {
-        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for &n in nodes {
-            for d in 0..3 {
-                lo[d] = lo[d].min(x[n as usize][d] - depth);
-                hi[d] = hi[d].max(x[n as usize][d] + depth);
-            }
-        }
-        (lo, hi)
-    });
+    // Broad phase: the vertices inside the ice surface's bounding box.
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for (a, b) in boxes {
+    for &n in surface_nodes {
         for d in 0..3 {
-            lo[d] = lo[d].min(a[d]);
-            hi[d] = hi[d].max(b[d]);
+            lo[d] = lo[d].min(x[n as usize][d] - depth);
+            hi[d] = hi[d].max(x[n as usize][d] + depth);
         }
     }
     let (blo, bhi) = body.world_aabb(0.0);
@@ -355,19 +339,15 @@ pub fn rigid_vertices_on_faces(
     // The body-frame box around the ice's box (a micrometre wider for the round-off of the
     // change of frame) sorts out most vertices before they are moved to the world frame.
     let (llo, lhi) = body.local_aabb_of(lo, hi);
-    let all = body.surface.vertices();
-    let pieces: Vec<(usize, &[_])> = all.chunks(VERTEX_TASK).enumerate().collect();
-    let vertices: Vec<(usize, Vec3)> = team
-        .map(pieces, |(c, chunk)| {
-            chunk
-                .iter()
-                .enumerate()
-                .filter(|(_, p)| (0..3).all(|d| p[d] >= llo[d] - 1e-6 && p[d] <= lhi[d] + 1e-6))
-                .map(|(i, p)| (c * VERTEX_TASK + i, add(body.position, body.to_world_vector([p.x, p.y, p.z]))))
-                .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
-                .collect::<Vec<_>>()
-        })
-        .concat();
+    let vertices: Vec<(usize, Vec3)> = body
+        .surface
+        .vertices()
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| (0..3).all(|d| p[d] >= llo[d] - 1e-6 && p[d] <= lhi[d] + 1e-6))
+        .map(|(i, p)| (i, add(body.position, body.to_world_vector([p.x, p.y, p.z]))))
+        .filter(|(_, w)| (0..3).all(|d| w[d] >= lo[d] && w[d] <= hi[d]))
+        .collect();
     if vertices.is_empty() {
         reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
@@ -382,18 +362,21 @@ pub fn rigid_vertices_on_faces(
             vhi[d] = vhi[d].max(w[d] + depth);
         }
     }
-    let within_reach = |f: &&crate::fe::mesh::Face| {
-        (0..3).all(|d| {
-            let (a, b) = f.nodes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(x[n as usize][d]), b.max(x[n as usize][d])));
-            b >= vlo[d] && a <= vhi[d]
+    let near: Vec<crate::fe::mesh::Face> = faces
+        .iter()
+        .filter(|f| {
+            (0..3).all(|d| {
+                let (a, b) = f.nodes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(x[n as usize][d]), b.max(x[n as usize][d])));
+                b >= vlo[d] && a <= vhi[d]
+            })
         })
-    };
-    let pieces: Vec<&[crate::fe::mesh::Face]> = faces.chunks(TASK).collect();
-    let near: Vec<crate::fe::mesh::Face> = team.map(pieces, |faces| faces.iter().filter(within_reach).copied().collect::<Vec<_>>()).concat();
+        .copied()
+        .collect();
     let mut hit = vec![false; reference.len()];
     let grid = crate::fe::self_contact::FaceGrid::new(&near, x, depth, vertices.len());
-    let pieces: Vec<&[(usize, Vec3)]> = vertices.chunks(TASK).collect();
-    let found: Vec<VertexHit> = team.map(pieces, |vertices| vertices.iter().filter_map(|&(i, w)| {
+    let found: Vec<VertexHit> = vertices
+        .par_iter()
+        .filter_map(|&(i, w)| {
             let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3)> = None;
             for f in grid.near(w) {
                 let face = &near[f as usize];
@@ -409,8 +392,9 @@ pub fn rigid_vertices_on_faces(
                 }
             }
             best.map(|(d, tri, wts, normal)| (i, w, d, tri, wts, normal))
-        }).collect::<Vec<_>>()).concat();
-    // In vertex order (the pieces come back in order): deterministic for any thread count.
+        })
+        .collect();
+    // In vertex order (the parallel collect keeps it): deterministic for any thread count.
     let contacts = found
         .into_iter()
         .map(|(i, w, d, tri, wts, normal)| {

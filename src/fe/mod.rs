@@ -16,5 +16,4 @@ pub mod run;
 pub mod scenario;
 pub mod self_contact;
 pub mod separation;
-pub mod team;
 pub mod thickness_inertia;

@@ -160,42 +160,38 @@ fn drive(
     let mut log = CheckpointLog::default();
     let mut last_report = Instant::now();
     let mut failure = None;
-    // The whole loop on the pool, its workers polling for the steps' loops (`fe::team`).
-    sim.on_pool(|sim| -> Result<(), RunError> {
-        while sim.time < end * (1.0 - 1e-12) {
-            if STOP_REQUESTED.load(Ordering::SeqCst) {
-                break;
-            }
-            // Land exactly on frame times and on the end time.
-            sim.dt = sim.dt.min(schedule.next_frame.min(end) - sim.time).max(1e-3 * sim.dt_initial);
-            if let Err(e) = sim.step() {
-                // The state the watchdog stopped at, as the last frame: where it went wrong.
-                rec.record_frame(&sim)?;
-                failure = Some(e);
-                break;
-            }
-            if sim.time >= schedule.next_history * (1.0 - 1e-12) {
-                rec.record_history(&sim);
-                schedule.next_history = sim.time + history_dt;
-            }
-            if sim.time >= schedule.next_frame * (1.0 - 1e-12) {
-                rec.record_frame(&sim)?;
-                rec.write(&sim)?;
-                schedule.frame += 1;
-                schedule.next_frame = schedule.frame as f64 * frame_dt;
-            }
-            if sim.time >= schedule.next_checkpoint * (1.0 - 1e-12) {
-                let every = run.checkpoint_interval;
-                schedule.next_checkpoint = ((sim.time / every).floor() + 1.0) * every;
-                save_checkpoint(loaded, out_dir, &sim, &rec, &schedule, &mut log)?;
-            }
-            if progress && last_report.elapsed().as_secs_f64() > 1.0 {
-                report_progress(sim.time, end, wall.elapsed().as_secs_f64());
-                last_report = Instant::now();
-            }
+    while sim.time < end * (1.0 - 1e-12) {
+        if STOP_REQUESTED.load(Ordering::SeqCst) {
+            break;
         }
-        Ok(())
-    })?;
+        // Land exactly on frame times and on the end time.
+        sim.dt = sim.dt.min(schedule.next_frame.min(end) - sim.time).max(1e-3 * sim.dt_initial);
+        if let Err(e) = sim.step() {
+            // The state the watchdog stopped at, as the last frame: where it went wrong.
+            rec.record_frame(&sim)?;
+            failure = Some(e);
+            break;
+        }
+        if sim.time >= schedule.next_history * (1.0 - 1e-12) {
+            rec.record_history(&sim);
+            schedule.next_history = sim.time + history_dt;
+        }
+        if sim.time >= schedule.next_frame * (1.0 - 1e-12) {
+            rec.record_frame(&sim)?;
+            rec.write(&sim)?;
+            schedule.frame += 1;
+            schedule.next_frame = schedule.frame as f64 * frame_dt;
+        }
+        if sim.time >= schedule.next_checkpoint * (1.0 - 1e-12) {
+            let every = run.checkpoint_interval;
+            schedule.next_checkpoint = ((sim.time / every).floor() + 1.0) * every;
+            save_checkpoint(loaded, out_dir, &sim, &rec, &schedule, &mut log)?;
+        }
+        if progress && last_report.elapsed().as_secs_f64() > 1.0 {
+            report_progress(sim.time, end, wall.elapsed().as_secs_f64());
+            last_report = Instant::now();
+        }
+    }
     if progress {
         report_progress(sim.time, end, wall.elapsed().as_secs_f64());
         eprintln!();

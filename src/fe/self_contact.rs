@@ -35,10 +35,6 @@ use rayon::prelude::*;
 use crate::fe::contact::{pushing_depth, Revealed};
 use crate::fe::hex8::{add, cross, dot, sub, Vec3};
 use crate::fe::mesh::Face;
-use crate::fe::team::Team;
-
-/// Nodes or faces a task of the per-step parallel passes.
-const TASK: usize = 1024;
 
 /// Barycentric tolerance of the node-to-face test: round-off only. A node exactly on an edge or
 /// vertex stays in contact with one of the faces sharing it; a wider band would catch nodes
@@ -117,23 +113,24 @@ impl SelfContact {
         dt: f64,
         dt_initial: f64,
         revealing: bool,
-        team: &Team,
     ) -> Vec<Penetration> {
-        if !self.valid || self.moved_too_far(team, nodes, x, p.margin) {
+        if !self.valid || self.moved_too_far(nodes, x, p.margin) {
             self.rebuild(p, nodes, faces, hexes, family, x);
         }
         if self.slot.len() != faces.len() {
             self.index_tested_faces(faces.len());
         }
-        let prepare = |f: &u32| {
-            let q = faces[*f as usize].nodes.map(|i| x[i as usize]);
-            [Triangle::new([q[0], q[1], q[2]]), Triangle::new([q[0], q[2], q[3]])]
-        };
-        let pieces: Vec<&[u32]> = self.tested.chunks(TASK).collect();
-        self.triangles = team.map(pieces, |tested| tested.iter().map(prepare).collect::<Vec<_>>()).concat();
+        self.tested
+            .par_iter()
+            .map(|&f| {
+                let q = faces[f as usize].nodes.map(|i| x[i as usize]);
+                [Triangle::new([q[0], q[1], q[2]]), Triangle::new([q[0], q[2], q[3]])]
+            })
+            .collect_into_vec(&mut self.triangles);
         let (candidates, slot, triangles) = (&self.candidates, &self.slot, &self.triangles);
-        let pieces: Vec<&[(u32, Vec<u32>)]> = candidates.chunks(TASK).collect();
-        let found: Vec<Option<(usize, f64, [u32; 3], [f64; 3], Vec3)>> = team.map(pieces, |candidates| candidates.iter().map(|(n, list)| {
+        let found: Vec<Option<(usize, f64, [u32; 3], [f64; 3], Vec3)>> = candidates
+            .par_iter()
+            .map(|(n, list)| {
                 let n = *n as usize;
                 let mut best: Option<(f64, [u32; 3], [f64; 3], Vec3, bool)> = None;
                 for &entry in list {
@@ -153,7 +150,8 @@ impl SelfContact {
                     }
                 }
                 best.filter(|b| !b.4).map(|(depth, tri, w, normal, _)| (n, depth, tri, w, normal))
-            }).collect::<Vec<_>>()).concat();
+            })
+            .collect();
         // Revealed penetrations (`contact` module header) once nodes have split (`revealing`): a
         // node found deep behind a face, one the cracks have exposed or turned, pushes with what
         // its motion makes. Without splits every reference stays 0 and the whole depth pushes.
@@ -189,13 +187,13 @@ impl SelfContact {
     /// the contact nodes count: the faces' nodes are among them, and the free nodes of fully
     /// eroded elements, which take part in no pair, may drift fast (one such node used to
     /// trigger a rebuild every few dozen steps of test 301).
-    fn moved_too_far(&self, team: &Team, nodes: &[u32], x: &[Vec3], margin: f64) -> bool {
+    fn moved_too_far(&self, nodes: &[u32], x: &[Vec3], margin: f64) -> bool {
         let limit = 0.25 * margin * margin;
-        let moved = |n: &u32| {
-            let d = sub(x[*n as usize], self.built_at[*n as usize]);
-            dot(d, d) > limit
-        };
-        self.built_at.len() != x.len() || team.map(nodes.chunks(TASK).collect(), |nodes| nodes.iter().any(moved)).into_iter().any(|m| m)
+        self.built_at.len() != x.len()
+            || nodes.par_iter().any(|&n| {
+                let d = sub(x[n as usize], self.built_at[n as usize]);
+                dot(d, d) > limit
+            })
     }
 
     fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], family: &[u32], x: &[Vec3]) {
@@ -427,8 +425,7 @@ mod tests {
         let (v, mass) = (vec![[0.0; 3]; x.len()], vec![1.0; x.len()]);
         let p = SelfContactParams { penalty_factor: 0.1, friction: 0.0, depth: 0.5, margin: 0.2 };
         let mut sc = SelfContact::default();
-        let team = Team::new(std::sync::Arc::new(rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap()));
-        let call = |sc: &mut SelfContact, x: &[Vec3]| sc.penetrations(&p, &nodes, &faces, &mesh.hexes, &family, x, &v, &mass, 1e-3, 1e-3, false, &team);
+        let call = |sc: &mut SelfContact, x: &[Vec3]| sc.penetrations(&p, &nodes, &faces, &mesh.hexes, &family, x, &v, &mass, 1e-3, 1e-3, false);
         assert!(call(&mut sc, &x).is_empty());
         assert_eq!(sc.rebuilds(), 1);
         let free = x.len() - 1;

@@ -9,6 +9,8 @@
 
 use std::time::Instant;
 
+use rayon::prelude::*;
+
 use crate::fe::contact::{self, Clearance, ContactInput, Revealed, RigidContact};
 use crate::fe::element::{self, ElementState, Event};
 use crate::fe::energy::Energies;
@@ -19,7 +21,6 @@ use crate::fe::model::{MaterialModel, Model};
 use crate::fe::rigid::RigidBody;
 use crate::fe::self_contact::{SelfContact, SelfContactParams};
 use crate::fe::separation::{self, Separation};
-use crate::fe::team::Team;
 use crate::fe::thickness_inertia::ThicknessInertia;
 
 /// Why a run stopped early.
@@ -146,10 +147,6 @@ pub struct Simulation {
     faces: Vec<Face>,
     /// Faces with exactly one live element, oriented outward of it.
     pub(crate) exterior: Vec<Face>,
-    /// Per node, the exterior faces at it in face order: `exterior_at[exterior_offsets[n]..
-    /// exterior_offsets[n + 1]]`.
-    exterior_offsets: Vec<u32>,
-    exterior_at: Vec<u32>,
     element_faces: Vec<[u32; 6]>,
     element_force: Vec<[Vec3; 8]>,
     element_buoyancy: Vec<f64>,
@@ -169,16 +166,11 @@ pub struct Simulation {
     /// Shared so that `step` can run the whole step on a worker of the pool: the parallel
     /// loops inside it then start there, without handing each one over from this thread.
     pool: std::sync::Arc<rayon::ThreadPool>,
-    /// The pool's threads for the node and element loops (`fe::team`).
-    team: Team,
 }
 
 const FREE: u32 = u32::MAX;
 /// Fixed chunk of the ordered parallel sums (independent of the thread count).
-const NODE_CHUNK: usize = 1024;
-/// Nodes and exterior faces a task of the parallel node and face loops.
-const NODE_TASK: usize = 1024;
-const FACE_TASK: usize = 1024;
+const NODE_CHUNK: usize = 4096;
 const EVENT_NONE: u8 = 0;
 const EVENT_FAILED: u8 = 1;
 const EVENT_TENSION: u8 = 2;
@@ -256,8 +248,6 @@ impl Simulation {
             work_drivers: 0.0,
             faces,
             exterior: Vec::new(),
-            exterior_offsets: Vec::new(),
-            exterior_at: Vec::new(),
             element_faces,
             element_force: vec![[[0.0; 3]; 8]; n_elements],
             element_buoyancy: vec![0.0; n_elements],
@@ -270,7 +260,6 @@ impl Simulation {
             reaction: vec![[0.0; 3]; n_nodes],
             prescribed,
             thickness_inertia: None,
-            team: Team::new(pool.clone()),
             pool,
             model,
         };
@@ -292,20 +281,6 @@ impl Simulation {
         sim.energy.initial_kinetic_lag = sim.energy.kinetic_lag;
         sim.energy.update_scale();
         Ok(sim)
-    }
-
-    /// Runs `op` (a loop of `step` calls) on the simulation's thread pool with the pool's other
-    /// workers polling for the steps' loops until it returns (`fe::team`). Results do not
-    /// change; the node loops get faster on 2 threads.
-    pub fn on_pool<R: Send>(&mut self, op: impl FnOnce(&mut Simulation) -> R + Send) -> R {
-        let pool = self.pool.clone();
-        pool.install(|| {
-            let keep = self.team.keep();
-            let result = op(self);
-            drop(keep);
-            self.team.release();
-            result
-        })
     }
 
     /// Adds a rigid body and the ice's penalty contact with it (`contact.body` is set here).
@@ -359,17 +334,18 @@ impl Simulation {
         // 1. Half-step velocity (supports prescribe theirs) and new positions.
         let (bcs, prescribed) = (&self.model.velocity_bcs, &self.prescribed);
         let (x, v, a) = (&mut self.x, &mut self.v, &self.a);
-        let pieces: Vec<_> = x.chunks_mut(NODE_TASK).zip(v.chunks_mut(NODE_TASK)).zip(a.chunks(NODE_TASK)).zip(prescribed.chunks(NODE_TASK)).collect();
-        self.team.map(pieces, |(((xs, vs), accs), prs)| {
-            for (((x, v), a), pr) in xs.iter_mut().zip(vs.iter_mut()).zip(accs).zip(prs) {
-                for d in 0..3 {
-                    v[d] = match pr[d] {
-                        FREE => v[d] + 0.5 * dt * a[d],
-                        b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_half),
-                    };
-                    x[d] += dt * v[d];
-                }
-            }
+        self.pool.install(|| {
+            x.par_iter_mut().zip(v.par_iter_mut()).zip(a.par_iter()).zip(prescribed.par_iter()).for_each(
+                |(((x, v), a), pr)| {
+                    for d in 0..3 {
+                        v[d] = match pr[d] {
+                            FREE => v[d] + 0.5 * dt * a[d],
+                            b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_half),
+                        };
+                        x[d] += dt * v[d];
+                    }
+                },
+            )
         });
         let forces_old: Vec<(Vec3, Vec3)> = self.rigid_bodies.iter().map(|b| (b.force, b.moment)).collect();
         for body in &mut self.rigid_bodies {
@@ -387,27 +363,31 @@ impl Simulation {
         let (f_old, f_new) = (&self.f_ext_old, &self.f_ext);
         let (fc_old, fc_new) = (&self.f_contact_old, &self.f_contact);
         let with_contact = !self.contacts.is_empty() || self.self_contact.is_some();
-        let pieces: Vec<_> = v.chunks_mut(NODE_CHUNK).enumerate().collect();
-        let partial: Vec<(f64, f64, f64, f64)> = self.team.map(pieces, |(c, vs)| {
-            let (mut work, mut contact_work, mut kinetic, mut lag) = (0.0, 0.0, 0.0, 0.0);
-            for (i, v) in vs.iter_mut().enumerate() {
-                let n = c * NODE_CHUNK + i;
-                for d in 0..3 {
-                    work += dt * v[d] * 0.5 * (f_old[n][d] + f_new[n][d]);
-                    if with_contact {
-                        contact_work += dt * v[d] * 0.5 * (fc_old[n][d] + fc_new[n][d]);
-                    }
-                    v[d] = match prescribed[n][d] {
-                        FREE => {
-                            lag += 0.125 * m[n] * (dt * a[n][d]).powi(2);
-                            v[d] + 0.5 * dt * a[n][d]
+        let partial: Vec<(f64, f64, f64, f64)> = self.pool.install(|| {
+            v.par_chunks_mut(NODE_CHUNK)
+                .enumerate()
+                .map(|(c, vs)| {
+                    let (mut work, mut contact_work, mut kinetic, mut lag) = (0.0, 0.0, 0.0, 0.0);
+                    for (i, v) in vs.iter_mut().enumerate() {
+                        let n = c * NODE_CHUNK + i;
+                        for d in 0..3 {
+                            work += dt * v[d] * 0.5 * (f_old[n][d] + f_new[n][d]);
+                            if with_contact {
+                                contact_work += dt * v[d] * 0.5 * (fc_old[n][d] + fc_new[n][d]);
+                            }
+                            v[d] = match prescribed[n][d] {
+                                FREE => {
+                                    lag += 0.125 * m[n] * (dt * a[n][d]).powi(2);
+                                    v[d] + 0.5 * dt * a[n][d]
+                                }
+                                b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_new),
+                            };
                         }
-                        b => bcs[b as usize].velocity[d] * bcs[b as usize].factor(t_new),
-                    };
-                }
-                kinetic += 0.5 * m[n] * hex8::dot(*v, *v);
-            }
-            (work, contact_work, kinetic, lag)
+                        kinetic += 0.5 * m[n] * hex8::dot(*v, *v);
+                    }
+                    (work, contact_work, kinetic, lag)
+                })
+                .collect()
         });
         for (work, contact_work, _, _) in &partial {
             self.work_on_ice += work;
@@ -424,7 +404,7 @@ impl Simulation {
         self.energy.kinetic = partial.iter().map(|p| p.2).sum();
         self.energy.kinetic_lag = partial.iter().map(|p| p.3).sum();
         if let Some(ti) = &self.thickness_inertia {
-            self.energy.kinetic += ti.kinetic_energy_at_solve(&self.team, &self.v);
+            self.energy.kinetic += self.pool.install(|| ti.kinetic_energy_at_solve(&self.v));
             self.energy.kinetic_lag += ti.kinetic_lag(dt);
         }
         self.steps += 1;
@@ -466,10 +446,8 @@ impl Simulation {
         let (inc, ef, eb) = (&self.incidence, &self.element_force, &self.element_buoyancy);
         let (mass, g) = (&self.mass, self.model.gravity);
         let (f_int, f_ext) = (&mut self.f_int, &mut self.f_ext);
-        let pieces: Vec<_> = f_int.chunks_mut(NODE_TASK).zip(f_ext.chunks_mut(NODE_TASK)).enumerate().collect();
-        self.team.map(pieces, |(c, (fis, fes))| {
-            for (i, (fi, fe)) in fis.iter_mut().zip(fes.iter_mut()).enumerate() {
-                let n = c * NODE_TASK + i;
+        self.pool.install(|| {
+            f_int.par_iter_mut().zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, (fi, fe))| {
                 let (mut sum, mut up) = ([0.0; 3], 0.0);
                 for &slot in &inc.slots[inc.offsets[n] as usize..inc.offsets[n + 1] as usize] {
                     let (e, k) = ((slot / 8) as usize, (slot % 8) as usize);
@@ -478,7 +456,7 @@ impl Simulation {
                 }
                 *fi = sum;
                 *fe = [mass[n] * g[0], mass[n] * g[1], mass[n] * g[2] + up];
-            }
+            })
         });
         for load in &self.model.loads {
             let s = load.factor(t);
@@ -489,23 +467,16 @@ impl Simulation {
             }
         }
         if let Some(water) = &self.model.water {
-            // Face forces in parallel, then summed at each node in face order (in parallel over
-            // the nodes).
+            // Face forces in parallel, summed at the nodes in face order.
             let (x, v) = (&self.x, &self.v);
-            let pieces: Vec<&[Face]> = self.exterior.chunks(FACE_TASK).collect();
-            let drag: Vec<Option<Vec3>> = self.team.map(pieces, |faces| faces.iter().map(|face| water.face_drag(face, x, v)).collect::<Vec<_>>()).concat();
-            let (offsets, at) = (&self.exterior_offsets, &self.exterior_at);
-            let pieces: Vec<_> = self.f_ext.chunks_mut(NODE_TASK).enumerate().collect();
-            self.team.map(pieces, |(c, fes)| {
-                for (i, fe) in fes.iter_mut().enumerate() {
-                    let n = c * NODE_TASK + i;
-                    for &face in &at[offsets[n] as usize..offsets[n + 1] as usize] {
-                        if let Some(f) = drag[face as usize] {
-                            *fe = hex8::add(*fe, f);
-                        }
+            let drag: Vec<Option<Vec3>> = self.pool.install(|| self.exterior.par_iter().map(|face| water.face_drag(face, x, v)).collect());
+            for (face, drag) in self.exterior.iter().zip(drag) {
+                if let Some(f) = drag {
+                    for &n in &face.nodes {
+                        self.f_ext[n as usize] = hex8::add(self.f_ext[n as usize], f);
                     }
                 }
-            });
+            }
         }
         let started = Instant::now();
         self.contact_forces(dt);
@@ -515,32 +486,32 @@ impl Simulation {
         let (bcs, prescribed, alpha) = (&self.model.velocity_bcs, &self.prescribed, self.model.mass_damping);
         let (v, a, reaction, mass) = (&self.v, &mut self.a, &mut self.reaction, &self.mass);
         let (f_int, f_ext) = (&self.f_int, &mut self.f_ext);
-        let pieces: Vec<_> = a.chunks_mut(NODE_TASK).zip(f_ext.chunks_mut(NODE_TASK)).zip(reaction.chunks_mut(NODE_TASK)).enumerate().collect();
-        self.team.map(pieces, |(c, ((accs, fes), rs))| {
-            for (i, ((a, fe), r)) in accs.iter_mut().zip(fes.iter_mut()).zip(rs.iter_mut()).enumerate() {
-                let n = c * NODE_TASK + i;
-                for d in 0..3 {
-                    fe[d] -= alpha * mass[n] * v[n][d];
-                    let f = fe[d] + f_int[n][d];
-                    match prescribed[n][d] {
-                        FREE => {
-                            a[d] = f / mass[n];
-                            r[d] = 0.0;
-                        }
-                        b => {
-                            let bc = &bcs[b as usize];
-                            a[d] = bc.velocity[d] * bc.factor_rate(t);
-                            r[d] = mass[n] * a[d] - f;
-                            fe[d] += r[d];
+        self.pool.install(|| {
+            a.par_iter_mut().zip(f_ext.par_iter_mut()).zip(reaction.par_iter_mut()).enumerate().for_each(
+                |(n, ((a, fe), r))| {
+                    for d in 0..3 {
+                        fe[d] -= alpha * mass[n] * v[n][d];
+                        let f = fe[d] + f_int[n][d];
+                        match prescribed[n][d] {
+                            FREE => {
+                                a[d] = f / mass[n];
+                                r[d] = 0.0;
+                            }
+                            b => {
+                                let bc = &bcs[b as usize];
+                                a[d] = bc.velocity[d] * bc.factor_rate(t);
+                                r[d] = mass[n] * a[d] - f;
+                                fe[d] += r[d];
+                            }
                         }
                     }
-                }
-            }
+                },
+            )
         });
         if let Some(ti) = &mut self.thickness_inertia {
             let prescribed = &self.prescribed;
             let free = |n: usize, d: usize| prescribed[n][d] == FREE;
-            ti.solve(&self.team, &self.x, &self.mass, free, &mut self.a, &mut self.reaction, &mut self.f_ext);
+            self.pool.install(|| ti.solve(&self.x, &self.mass, free, &mut self.a, &mut self.reaction, &mut self.f_ext));
         }
         for (b, bc) in self.model.velocity_bcs.iter().enumerate() {
             let mut total = [0.0; 3];
@@ -577,9 +548,8 @@ impl Simulation {
                 dt,
                 dt_initial: self.penalty_dt,
                 revealing,
-                team: &self.team,
             };
-            let result = contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c], &mut self.clearance[c]);
+            let result = self.pool.install(|| contact::rigid_contact(contact, body, &inp, &mut self.tangential[c], &mut self.node_reference[c], &mut self.clearance[c]));
             let (mut force, mut moment, mut bow, mut count) = ([0.0; 3], [0.0; 3], [0.0; 3], 0);
             for (n, nc) in &result {
                 let n = *n as usize;
@@ -596,7 +566,9 @@ impl Simulation {
                 }
             }
             // Rigid vertices that entered the ice between its nodes.
-            let vertex_hits = contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.surface_nodes, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.penalty_dt, revealing, &mut self.vertex_reference[c], &self.team);
+            let vertex_hits = self.pool.install(|| {
+                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.surface_nodes, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.penalty_dt, revealing, &mut self.vertex_reference[c])
+            });
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
                 if body.on_bow(body.to_local(vc.vertex)) {
@@ -612,15 +584,19 @@ impl Simulation {
             }
             // Summed in fixed chunks, in order: the same for any thread count.
             let (in_contact, x) = (&self.in_contact, &self.x);
-            let pieces: Vec<&[Face]> = self.exterior.chunks(NODE_CHUNK).collect();
-            let partial = self.team.map(pieces, |faces| {
-                faces
-                    .iter()
-                    .map(|f| {
-                        let k = f.nodes.iter().filter(|&&n| in_contact[n as usize]).count();
-                        if k == 0 { 0.0 } else { face_area(f, x) * k as f64 / 4.0 }
+            let partial: Vec<f64> = self.pool.install(|| {
+                self.exterior
+                    .par_chunks(NODE_CHUNK)
+                    .map(|faces| {
+                        faces
+                            .iter()
+                            .map(|f| {
+                                let k = f.nodes.iter().filter(|&&n| in_contact[n as usize]).count();
+                                if k == 0 { 0.0 } else { face_area(f, x) * k as f64 / 4.0 }
+                            })
+                            .sum::<f64>()
                     })
-                    .sum::<f64>()
+                    .collect()
             });
             let area: f64 = partial.iter().sum();
             for (n, _) in &result {
@@ -645,7 +621,7 @@ impl Simulation {
         let Some((params, sc)) = self.self_contact.as_mut() else { return };
         let (nodes, faces, hexes) = (&self.surface_nodes, &self.exterior, &self.model.mesh.hexes);
         let family = &self.family;
-        let pens = sc.penetrations(params, nodes, faces, hexes, family, &self.x, &self.v, &self.mass, dt, self.penalty_dt, revealing, &self.team);
+        let pens = self.pool.install(|| sc.penetrations(params, nodes, faces, hexes, family, &self.x, &self.v, &self.mass, dt, self.penalty_dt, revealing));
         self.self_contact_nodes = pens.len();
         for p in pens {
             let n = p.node as usize;
@@ -679,13 +655,12 @@ impl Simulation {
         let events = (&mut self.element_event[..], &mut self.tension_normal[..]);
         let material = self.model.material;
         let kernel = (kernel, self.model.thickness_inertia);
-        let team = &self.team;
-        match material {
-            MaterialModel::Elastic(m) => element_loop(team, &m, kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events),
+        self.pool.install(|| match material {
+            MaterialModel::Elastic(m) => element_loop(&m, kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events),
             MaterialModel::ElasticPlasticFailure(m) => {
-                element_loop(team, &m, kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events)
+                element_loop(&m, kernel, water.as_ref(), mesh, x, v, dt, elements, forces, buoyancy, events)
             }
-        }
+        })
     }
 
     /// Removes failed elements: their energy moves to `eroded`, their mass stays on the nodes,
@@ -836,28 +811,6 @@ impl Simulation {
         });
     }
 
-    /// The exterior faces at each node, in face order (`exterior_at`).
-    pub(crate) fn index_exterior(&mut self) {
-        let mut offsets = vec![0u32; self.x.len() + 1];
-        for f in &self.exterior {
-            for &n in &f.nodes {
-                offsets[n as usize + 1] += 1;
-            }
-        }
-        for n in 0..self.x.len() {
-            offsets[n + 1] += offsets[n];
-        }
-        let mut fill = offsets.clone();
-        self.exterior_at = vec![0; offsets[self.x.len()] as usize];
-        for (i, f) in self.exterior.iter().enumerate() {
-            for &n in &f.nodes {
-                self.exterior_at[fill[n as usize] as usize] = i as u32;
-                fill[n as usize] += 1;
-            }
-        }
-        self.exterior_offsets = offsets;
-    }
-
     fn rebuild_exterior(&mut self) {
         let alive = |e: u32| e != NO_ELEMENT && self.elements[e as usize].alive;
         self.exterior = self
@@ -872,7 +825,6 @@ impl Simulation {
                 _ => None,
             })
             .collect();
-        self.index_exterior();
         // Contact nodes: nodes of the live surface, and nodes left without any live element
         // (their mass remains and keeps interacting).
         let mut live_elements = vec![0u32; self.x.len()];
@@ -963,7 +915,6 @@ impl Simulation {
 
 #[allow(clippy::too_many_arguments)]
 fn element_loop<M: Material>(
-    team: &Team,
     mat: &M,
     (kernel, zeta_inertia): (element::KernelParams, f64),
     water: Option<&crate::fe::water::Water>,
@@ -977,62 +928,62 @@ fn element_loop<M: Material>(
     (events, normals): (&mut [u8], &mut [Vec3]),
 ) -> PassSummary {
     const CHUNK: usize = 256;
-    let pieces: Vec<_> = elements
-        .chunks_mut(CHUNK)
-        .zip(forces.chunks_mut(CHUNK))
-        .zip(buoyancy.chunks_mut(CHUNK))
-        .zip(events.chunks_mut(CHUNK))
-        .zip(normals.chunks_mut(CHUNK))
+    let chunks: Vec<PassSummary> = elements
+        .par_chunks_mut(CHUNK)
+        .zip(forces.par_chunks_mut(CHUNK))
+        .zip(buoyancy.par_chunks_mut(CHUNK))
+        .zip(events.par_chunks_mut(CHUNK))
+        .zip(normals.par_chunks_mut(CHUNK))
         .enumerate()
+        .map(|(c, ((((els, fs), bs), evs), ns))| {
+            let mut sum = PassSummary::default();
+            let each = els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut().zip(ns.iter_mut()));
+            for (i, (((st, f), b), (ev, normal))) in each.enumerate() {
+                let e = c * CHUNK + i;
+                let hex = &mesh.hexes[e];
+                let xe: [Vec3; 8] = std::array::from_fn(|k| x[hex[k] as usize]);
+                let ve: [Vec3; 8] = std::array::from_fn(|k| v[hex[k] as usize]);
+                let (dt_e, event) = element::step(mat, &kernel, zeta_inertia, &xe, &ve, dt, st, f);
+                // An eroded element's mass stays on its nodes (LS-DYNA erosion), and so does its
+                // buoyancy: the crushed ice still floats (docs/fe-model.md, "Water").
+                *b = match water {
+                    Some(w) if st.alive => w.nodal_buoyancy(&xe, st.volume),
+                    Some(w) => w.nodal_buoyancy(&xe, st.volume0),
+                    None => 0.0,
+                };
+                if dt_e < sum.dt_min {
+                    sum.dt_min = dt_e;
+                    sum.dt_element = e;
+                }
+                if st.alive {
+                    sum.live += 1;
+                    sum.internal += st.internal_energy;
+                    sum.hourglass += st.hourglass_energy;
+                }
+                match event {
+                    Event::None => {}
+                    Event::Failed => {
+                        sum.failed += 1;
+                        *ev = EVENT_FAILED;
+                        if !st.alive {
+                            sum.eroded_now += st.internal_energy + st.hourglass_energy;
+                        }
+                    }
+                    Event::Inverted(vol) => {
+                        if sum.inverted.is_none() {
+                            sum.inverted = Some((e, vol));
+                        }
+                    }
+                    Event::Tension(n) => {
+                        sum.tension += 1;
+                        *ev = EVENT_TENSION;
+                        *normal = n;
+                    }
+                }
+            }
+            sum
+        })
         .collect();
-    let chunks: Vec<PassSummary> = team.map(pieces, |(c, ((((els, fs), bs), evs), ns))| {
-        let mut sum = PassSummary::default();
-        let each = els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut().zip(ns.iter_mut()));
-        for (i, (((st, f), b), (ev, normal))) in each.enumerate() {
-            let e = c * CHUNK + i;
-            let hex = &mesh.hexes[e];
-            let xe: [Vec3; 8] = std::array::from_fn(|k| x[hex[k] as usize]);
-            let ve: [Vec3; 8] = std::array::from_fn(|k| v[hex[k] as usize]);
-            let (dt_e, event) = element::step(mat, &kernel, zeta_inertia, &xe, &ve, dt, st, f);
-            // An eroded element's mass stays on its nodes (LS-DYNA erosion), and so does its
-            // buoyancy: the crushed ice still floats (docs/fe-model.md, "Water").
-            *b = match water {
-                Some(w) if st.alive => w.nodal_buoyancy(&xe, st.volume),
-                Some(w) => w.nodal_buoyancy(&xe, st.volume0),
-                None => 0.0,
-            };
-            if dt_e < sum.dt_min {
-                sum.dt_min = dt_e;
-                sum.dt_element = e;
-            }
-            if st.alive {
-                sum.live += 1;
-                sum.internal += st.internal_energy;
-                sum.hourglass += st.hourglass_energy;
-            }
-            match event {
-                Event::None => {}
-                Event::Failed => {
-                    sum.failed += 1;
-                    *ev = EVENT_FAILED;
-                    if !st.alive {
-                        sum.eroded_now += st.internal_energy + st.hourglass_energy;
-                    }
-                }
-                Event::Inverted(vol) => {
-                    if sum.inverted.is_none() {
-                        sum.inverted = Some((e, vol));
-                    }
-                }
-                Event::Tension(n) => {
-                    sum.tension += 1;
-                    *ev = EVENT_TENSION;
-                    *normal = n;
-                }
-            }
-        }
-        sum
-    });
     // Combined in chunk order: the sums do not depend on the thread count.
     chunks.into_iter().fold(PassSummary::default(), |a, b| PassSummary {
         dt_min: a.dt_min.min(b.dt_min),

@@ -27,8 +27,9 @@
 //! follows the edges' directions; the terms of its rate of change (quadratic in the stretch
 //! rates, zero for rigid motions) are left out.
 
+use rayon::prelude::*;
+
 use crate::fe::hex8::{self, Vec3};
-use crate::fe::team::Team;
 
 /// The added thickness inertia of a mesh: its edges, their coefficients and the groups of edges
 /// that share nodes.
@@ -155,8 +156,7 @@ impl ThicknessInertia {
     /// components, the prescribed value on supported ones; `free[n][d]`): corrects `a` in
     /// place and adds the edges' inertial forces to the `reaction` of supported components and
     /// to `f_ext` (which holds the reactions as external forces).
-    #[allow(clippy::too_many_arguments)]
-    pub fn solve(&mut self, team: &Team, x: &[Vec3], mass: &[f64], free: impl Fn(usize, usize) -> bool + Sync, a: &mut [Vec3], reaction: &mut [Vec3], f_ext: &mut [Vec3]) {
+    pub fn solve(&mut self, x: &[Vec3], mass: &[f64], free: impl Fn(usize, usize) -> bool + Sync, a: &mut [Vec3], reaction: &mut [Vec3], f_ext: &mut [Vec3]) {
         const GROUPS_PER_TASK: usize = 512;
         let (edges, gamma, couplings, a_lumped) = (&self.edges, &self.gamma, &self.couplings, &*a);
         self.direction.resize(edges.len(), [0.0; 3]);
@@ -171,7 +171,7 @@ impl ThicknessInertia {
             (directions, forces) = (d_rest, f_rest);
             tasks.push((groups, ranges, d, f));
         }
-        team.map(tasks, |(groups, ranges, d, f)| {
+        tasks.into_par_iter().for_each(|(groups, ranges, d, f)| {
             let base = groups[0].start;
             for (g, c) in groups.iter().zip(ranges) {
                 let local = g.start - base..g.end - base;
@@ -180,21 +180,16 @@ impl ThicknessInertia {
         });
         let direction = &self.direction;
         let (offsets, node_edges, force) = (&self.node_offsets, &self.node_edges, &self.force);
-        const NODES_PER_TASK: usize = 1024;
-        let pieces: Vec<_> = a.chunks_mut(NODES_PER_TASK).zip(reaction.chunks_mut(NODES_PER_TASK)).zip(f_ext.chunks_mut(NODES_PER_TASK)).enumerate().collect();
-        team.map(pieces, |(c, ((accs, rs), fes))| {
-            for (i, ((a, r), fe)) in accs.iter_mut().zip(rs.iter_mut()).zip(fes.iter_mut()).enumerate() {
-                let n = c * NODES_PER_TASK + i;
-                for &(k, sign) in &node_edges[offsets[n] as usize..offsets[n + 1] as usize] {
-                    let e = direction[k as usize];
-                    for d in 0..3 {
-                        let f = sign * force[k as usize] * e[d];
-                        if free(n, d) {
-                            a[d] -= f / mass[n];
-                        } else {
-                            r[d] += f;
-                            fe[d] += f;
-                        }
+        a.par_iter_mut().zip(reaction.par_iter_mut()).zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, ((a, r), fe))| {
+            for &(k, sign) in &node_edges[offsets[n] as usize..offsets[n + 1] as usize] {
+                let e = direction[k as usize];
+                for d in 0..3 {
+                    let f = sign * force[k as usize] * e[d];
+                    if free(n, d) {
+                        a[d] -= f / mass[n];
+                    } else {
+                        r[d] += f;
+                        fe[d] += f;
                     }
                 }
             }
@@ -208,13 +203,18 @@ impl ThicknessInertia {
 
     /// The same at the positions of the last `solve` (its edge directions), in parallel and in
     /// fixed chunks, so that the sum does not depend on the thread count.
-    pub fn kinetic_energy_at_solve(&self, team: &Team, v: &[Vec3]) -> f64 {
-        const CHUNK: usize = 1024;
-        let pieces: Vec<_> = self.edges.chunks(CHUNK).zip(self.gamma.chunks(CHUNK)).zip(self.direction.chunks(CHUNK)).collect();
-        let partial = team.map(pieces, |((edges, gamma), dirs)| {
-            let each = edges.iter().zip(gamma).zip(dirs);
-            each.map(|((&[i, j], g), e)| 0.5 * g * hex8::dot(*e, hex8::sub(v[j as usize], v[i as usize])).powi(2)).sum::<f64>()
-        });
+    pub fn kinetic_energy_at_solve(&self, v: &[Vec3]) -> f64 {
+        const CHUNK: usize = 4096;
+        let partial: Vec<f64> = self
+            .edges
+            .par_chunks(CHUNK)
+            .zip(self.gamma.par_chunks(CHUNK))
+            .zip(self.direction.par_chunks(CHUNK))
+            .map(|((edges, gamma), dirs)| {
+                let each = edges.iter().zip(gamma).zip(dirs);
+                each.map(|((&[i, j], g), e)| 0.5 * g * hex8::dot(*e, hex8::sub(v[j as usize], v[i as usize])).powi(2)).sum::<f64>()
+            })
+            .collect();
         partial.iter().sum()
     }
 
@@ -340,7 +340,7 @@ mod tests {
         let mut a: Vec<Vec3> = (0..n).map(|k| if k == 0 { [f[0][0] / mass[0], f[0][1] / mass[0], 0.0] } else { f[k].map(|c| c / mass[k]) }).collect();
         let mut reaction = vec![[0.0; 3]; n];
         reaction[0][2] = -f[0][2];
-        ti.solve(&Team::single(), &x, &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]);
+        ti.solve(&x, &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]);
         // Dense M a, compared with f (+ the reaction on the supported component).
         let mut ma: Vec<Vec3> = (0..n).map(|k| a[k].map(|c| c * mass[k])).collect();
         for (&[i, j], g) in ti.edges.iter().zip(&ti.gamma) {
@@ -362,7 +362,7 @@ mod tests {
         let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
         let mut a: Vec<Vec3> = vec![[0.1, -0.2, 0.3]; n];
         let before = a.clone();
-        ti.solve(&Team::single(), &x, &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
+        ti.solve(&x, &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
         for (u, w) in a.iter().zip(&before) {
             assert!((0..3).all(|d| (u[d] - w[d]).abs() < 1e-15));
         }
