@@ -62,15 +62,22 @@ threads = 2
     run_case(&text, "graded_sheet_bow_entry.toml", &format!("graded_sheet_{growth}_{thickness_inertia}"))
 }
 
+/// The summaries of two bow entries on one hull file, given (growth, thickness inertia) each.
+fn pair(tag: &str, a: (f64, f64), b: (f64, f64)) -> (serde_json::Value, serde_json::Value) {
+    let dir = std::env::temp_dir().join(format!("shipice_{tag}_hull_{}", std::process::id()));
+    let hull_file = write_hull(&dir);
+    let (first, second) = (run(&hull_file, a.0, a.1), run(&hull_file, b.0, b.1));
+    let _ = std::fs::remove_dir_all(&dir);
+    (first, second)
+}
+
+fn get(s: &serde_json::Value, k: &str) -> f64 {
+    s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"))
+}
+
 #[test]
 fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
-    let dir = std::env::temp_dir().join(format!("shipice_graded_sheet_hull_{}", std::process::id()));
-    let hull_file = write_hull(&dir);
-    let uniform = run(&hull_file, 1.0, 1.0);
-    let graded = run(&hull_file, 1.2, 1.0);
-    let _ = std::fs::remove_dir_all(&dir);
-
-    let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));
+    let (uniform, graded) = pair("graded_sheet", (1.0, 1.0), (1.2, 1.0));
     let elements = |s: &serde_json::Value| s["elements"].as_u64().unwrap();
     let (r_u, r_g) = (get(&uniform, "ice_resistance_mean_N"), get(&graded, "ice_resistance_mean_N"));
     eprintln!(
@@ -94,12 +101,7 @@ fn graded_sheet_gives_the_uniform_sheets_bow_entry_resistance() {
 /// not move the result by more than a mesh refinement may).
 #[test]
 fn thickness_inertia_keeps_the_bow_entry_resistance() {
-    let dir = std::env::temp_dir().join(format!("shipice_thickness_inertia_hull_{}", std::process::id()));
-    let hull_file = write_hull(&dir);
-    let lumped = run(&hull_file, 1.2, 1.0);
-    let scaled = run(&hull_file, 1.2, 8.0);
-    let _ = std::fs::remove_dir_all(&dir);
-    let get = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or_else(|| panic!("summary has no {k}: {s}"));
+    let (lumped, scaled) = pair("thickness_inertia", (1.2, 1.0), (1.2, 8.0));
     let (r_l, r_s) = (get(&lumped, "ice_resistance_mean_N"), get(&scaled, "ice_resistance_mean_N"));
     let (n_l, n_s) = (get(&lumped, "steps"), get(&scaled, "steps"));
     eprintln!("lumped: R {r_l:.4e} N, {n_l} steps, {} s; thickness inertia 8: R {r_s:.4e} N ({:+.2} %), {n_s} steps, {} s", get(&lumped, "wall_time_s"), (r_s / r_l - 1.0) * 100.0, get(&scaled, "wall_time_s"));
