@@ -274,6 +274,7 @@ impl Simulation {
         self.contact_nodes_in_contact = s.contact_nodes_in_contact;
         self.self_contact_nodes = s.self_contact_nodes;
         self.exterior = s.exterior;
+        self.exterior_of_node = crate::fe::solver::node_faces(&self.exterior, self.x.len());
         self.contact_nodes = s.contact_nodes;
         self.surface_nodes = s.surface_nodes;
         self.node_area = s.node_area;

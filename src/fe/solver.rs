@@ -147,6 +147,11 @@ pub struct Simulation {
     faces: Vec<Face>,
     /// Faces with exactly one live element, oriented outward of it.
     pub(crate) exterior: Vec<Face>,
+    /// Per node, its exterior faces in face order (CSR): the water drag is gathered at the
+    /// nodes in the order a serial scatter over the faces would add it.
+    pub(crate) exterior_of_node: (Vec<u32>, Vec<u32>),
+    /// Water drag of each exterior face in the step (scratch, kept to spare the allocation).
+    face_drag: Vec<Option<Vec3>>,
     element_faces: Vec<[u32; 6]>,
     element_force: Vec<[Vec3; 8]>,
     element_buoyancy: Vec<f64>,
@@ -248,6 +253,8 @@ impl Simulation {
             work_drivers: 0.0,
             faces,
             exterior: Vec::new(),
+            exterior_of_node: (Vec::new(), Vec::new()),
+            face_drag: Vec::new(),
             element_faces,
             element_force: vec![[[0.0; 3]; 8]; n_elements],
             element_buoyancy: vec![0.0; n_elements],
@@ -442,9 +449,16 @@ impl Simulation {
             return Err(SolverError::NoLiveElements { time: self.time + dt });
         }
         let t = self.time + dt;
-        // Nodal sums of element forces (in element order), buoyancy and gravity.
+        // Water drag of the exterior faces in parallel (`None` without water).
+        let (x, v, exterior, drag) = (&self.x, &self.v, &self.exterior, &mut self.face_drag);
+        drag.clear();
+        if let Some(water) = &self.model.water {
+            self.pool.install(|| drag.par_extend(exterior.par_iter().map(|face| water.face_drag(face, x, v))));
+        }
+        // Nodal sums of element forces (in element order), buoyancy and gravity, and the
+        // drag of the node's exterior faces (in face order).
         let (inc, ef, eb) = (&self.incidence, &self.element_force, &self.element_buoyancy);
-        let (mass, g) = (&self.mass, self.model.gravity);
+        let (mass, g, drag, (face_offsets, node_faces)) = (&self.mass, self.model.gravity, &self.face_drag, &self.exterior_of_node);
         let (f_int, f_ext) = (&mut self.f_int, &mut self.f_ext);
         self.pool.install(|| {
             f_int.par_iter_mut().zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, (fi, fe))| {
@@ -456,6 +470,13 @@ impl Simulation {
                 }
                 *fi = sum;
                 *fe = [mass[n] * g[0], mass[n] * g[1], mass[n] * g[2] + up];
+                if !drag.is_empty() {
+                    for &k in &node_faces[face_offsets[n] as usize..face_offsets[n + 1] as usize] {
+                        if let Some(f) = drag[k as usize] {
+                            *fe = hex8::add(*fe, f);
+                        }
+                    }
+                }
             })
         });
         for load in &self.model.loads {
@@ -463,18 +484,6 @@ impl Simulation {
             for &n in &load.nodes {
                 for d in 0..3 {
                     self.f_ext[n as usize][d] += s * load.force_per_node[d];
-                }
-            }
-        }
-        if let Some(water) = &self.model.water {
-            // Face forces in parallel, summed at the nodes in face order.
-            let (x, v) = (&self.x, &self.v);
-            let drag: Vec<Option<Vec3>> = self.pool.install(|| self.exterior.par_iter().map(|face| water.face_drag(face, x, v)).collect());
-            for (face, drag) in self.exterior.iter().zip(drag) {
-                if let Some(f) = drag {
-                    for &n in &face.nodes {
-                        self.f_ext[n as usize] = hex8::add(self.f_ext[n as usize], f);
-                    }
                 }
             }
         }
@@ -835,6 +844,7 @@ impl Simulation {
                 }
             }
         }
+        self.exterior_of_node = node_faces(&self.exterior, self.x.len());
         self.node_area.iter_mut().for_each(|a| *a = 0.0);
         let mut on_surface = vec![false; self.x.len()];
         for f in &self.exterior {
@@ -1020,6 +1030,28 @@ impl Default for PassSummary {
     fn default() -> Self {
         PassSummary { dt_min: f64::INFINITY, dt_element: 0, inverted: None, failed: 0, tension: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0, live: 0 }
     }
+}
+
+/// Node -> exterior face incidence (CSR offsets, face indices ascending).
+pub(crate) fn node_faces(faces: &[Face], n_nodes: usize) -> (Vec<u32>, Vec<u32>) {
+    let mut offsets = vec![0u32; n_nodes + 1];
+    for f in faces {
+        for &n in &f.nodes {
+            offsets[n as usize + 1] += 1;
+        }
+    }
+    for n in 0..n_nodes {
+        offsets[n + 1] += offsets[n];
+    }
+    let mut fill = offsets.clone();
+    let mut slots = vec![0u32; offsets[n_nodes] as usize];
+    for (k, f) in faces.iter().enumerate() {
+        for &n in &f.nodes {
+            slots[fill[n as usize] as usize] = k as u32;
+            fill[n as usize] += 1;
+        }
+    }
+    (offsets, slots)
 }
 
 /// Lumped nodal mass and volume: 1/8 of each brick's (eroded ones included), summed in
