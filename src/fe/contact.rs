@@ -373,7 +373,7 @@ pub fn rigid_vertices_on_faces(
         .copied()
         .collect();
     let mut hit = vec![false; reference.len()];
-    let grid = crate::fe::self_contact::FaceGrid::new(&near, x, depth, vertices.len());
+    let grid = crate::fe::self_contact::FaceGrid::new(&near, x, depth);
     let found: Vec<VertexHit> = vertices
         .par_iter()
         .filter_map(|&(i, w)| {

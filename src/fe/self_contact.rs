@@ -27,8 +27,6 @@
 //! the other body (node-on-node alignment), gains or loses penalty energy
 //! (tests/ice_ice_self_contact.rs measures -4.4 % of the impact energy for offset blocks).
 
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 
 use rayon::prelude::*;
 
@@ -197,7 +195,7 @@ impl SelfContact {
     }
 
     fn rebuild(&mut self, p: &SelfContactParams, nodes: &[u32], faces: &[Face], hexes: &[[u32; 8]], family: &[u32], x: &[Vec3]) {
-        let grid = FaceGrid::new(faces, x, p.depth + p.margin, nodes.len());
+        let grid = FaceGrid::new(faces, x, p.depth + p.margin);
         self.candidates = nodes
             .par_iter()
             .filter_map(|&n| {
@@ -229,82 +227,87 @@ impl SelfContact {
     }
 }
 
-/// Uniform spatial hash of faces, each entered in every cell its box (padded by `reach`)
-/// touches; `near(q)` gives the faces whose padded box contains q, in face order. For few
-/// queries (`queries` x faces below `BRUTE_FORCE_PAIRS`) the hash is not built and `near` scans
-/// the boxes: building it would cost more than the scan.
+/// Uniform grid of faces over the box of their padded boxes, each face entered in every cell
+/// its box (padded by `reach`) touches, the cells stored flat (CSR, faces ascending in each);
+/// `near(q)` gives the faces whose padded box contains q, in face order. The cell is at least
+/// the largest face span and `reach`, and grows when the box would need more than
+/// `CELLS_PER_FACE` cells per face (a few faces spread far apart).
 pub(crate) struct FaceGrid {
     cell: f64,
-    cells: HashMap<[i64; 3], Vec<u32>, BuildHasherDefault<CellHasher>>,
+    origin: Vec3,
+    dims: [usize; 3],
+    offsets: Vec<u32>,
+    slots: Vec<u32>,
     boxes: Vec<(Vec3, Vec3)>,
-    hashed: bool,
 }
 
-const BRUTE_FORCE_PAIRS: usize = 1 << 16;
-
-/// Hasher for the grid's integer cell keys: multiply-rotate per word (the Fx hash of rustc),
-/// several times cheaper than the default SipHash, which guards against adversarial keys the
-/// solver never sees. Only lookups use it; no result depends on the map's iteration order.
-#[derive(Default)]
-pub(crate) struct CellHasher(u64);
-
-impl Hasher for CellHasher {
-    fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut word = [0u8; 8];
-            word[..chunk.len()].copy_from_slice(chunk);
-            self.write_u64(u64::from_le_bytes(word));
-        }
-    }
-    fn write_u64(&mut self, w: u64) {
-        self.0 = (self.0.rotate_left(5) ^ w).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-    fn write_i64(&mut self, w: i64) {
-        self.write_u64(w as u64);
-    }
-    fn finish(&self) -> u64 {
-        self.0
-    }
-}
+const CELLS_PER_FACE: f64 = 8.0;
 
 impl FaceGrid {
-    pub(crate) fn new(faces: &[Face], x: &[Vec3], reach: f64, queries: usize) -> FaceGrid {
-        let cell = faces.iter().map(|f| face_span(f, x)).fold(0.0, f64::max).max(reach).max(1e-9);
+    pub(crate) fn new(faces: &[Face], x: &[Vec3], reach: f64) -> FaceGrid {
+        let mut cell = faces.iter().map(|f| face_span(f, x)).fold(0.0, f64::max).max(reach).max(1e-9);
         let boxes: Vec<(Vec3, Vec3)> = faces.iter().map(|f| face_box(f, x, reach)).collect();
-        let hashed = queries.saturating_mul(faces.len()) > BRUTE_FORCE_PAIRS;
-        let mut grid = FaceGrid { cell, cells: HashMap::default(), boxes: Vec::new(), hashed };
-        if !hashed {
-            grid.boxes = boxes;
-            return grid;
-        }
-        for (i, (lo, hi)) in boxes.iter().enumerate() {
-            let (a, b) = (grid.key(*lo), grid.key(*hi));
-            for cx in a[0]..=b[0] {
-                for cy in a[1]..=b[1] {
-                    for cz in a[2]..=b[2] {
-                        grid.cells.entry([cx, cy, cz]).or_default().push(i as u32);
-                    }
-                }
+        let (mut origin, mut top) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for (lo, hi) in &boxes {
+            for d in 0..3 {
+                origin[d] = origin[d].min(lo[d]);
+                top[d] = top[d].max(hi[d]);
             }
         }
+        if boxes.is_empty() {
+            origin = [0.0; 3];
+            top = [0.0; 3];
+        }
+        let extent: Vec3 = std::array::from_fn(|d| top[d] - origin[d]);
+        let budget = CELLS_PER_FACE * faces.len().max(1) as f64;
+        let cells_at = |c: f64| extent.iter().map(|e| (e / c).floor() + 1.0).product::<f64>();
+        while cells_at(cell) > budget {
+            cell *= 1.5;
+        }
+        let dims = extent.map(|e| (e / cell).floor() as usize + 1);
+        let mut grid = FaceGrid { cell, origin, dims, offsets: vec![0; dims[0] * dims[1] * dims[2] + 1], slots: Vec::new(), boxes: Vec::new() };
+        let mut count = vec![0u32; grid.offsets.len()];
+        for b in &boxes {
+            grid.cells_of(b).for_each(|c| count[c + 1] += 1);
+        }
+        for c in 1..count.len() {
+            count[c] += count[c - 1];
+        }
+        let mut fill = count.clone();
+        let mut slots = vec![0u32; count[count.len() - 1] as usize];
+        for (i, b) in boxes.iter().enumerate() {
+            for c in grid.cells_of(b) {
+                slots[fill[c] as usize] = i as u32;
+                fill[c] += 1;
+            }
+        }
+        grid.offsets = count;
+        grid.slots = slots;
         grid.boxes = boxes;
         grid
     }
 
-    fn key(&self, q: Vec3) -> [i64; 3] {
-        q.map(|a| (a / self.cell).floor() as i64)
+    /// The flat indices of the cells a box touches.
+    fn cells_of(&self, (lo, hi): &(Vec3, Vec3)) -> impl Iterator<Item = usize> + '_ {
+        let (a, z) = (self.key(*lo), self.key(*hi));
+        let dims = self.dims;
+        (a[0]..=z[0]).flat_map(move |cx| (a[1]..=z[1]).flat_map(move |cy| (a[2]..=z[2]).map(move |cz| (cx * dims[1] + cy) * dims[2] + cz)))
     }
 
-    pub(crate) fn near(&self, q: Vec3) -> Box<dyn Iterator<Item = u32> + '_> {
+    /// The cell indices of q along the three axes, clamped into the grid (exact for the
+    /// corners of the boxes, from which the grid's extent is taken).
+    fn key(&self, q: Vec3) -> [usize; 3] {
+        std::array::from_fn(|d| (((q[d] - self.origin[d]) / self.cell).floor().max(0.0) as usize).min(self.dims[d] - 1))
+    }
+
+    pub(crate) fn near(&self, q: Vec3) -> impl Iterator<Item = u32> + '_ {
         let inside = move |f: &u32| {
             let (lo, hi) = self.boxes[*f as usize];
             (0..3).all(|d| q[d] >= lo[d] && q[d] <= hi[d])
         };
-        if self.hashed {
-            Box::new(self.cells.get(&self.key(q)).into_iter().flatten().copied().filter(inside))
-        } else {
-            Box::new((0..self.boxes.len() as u32).filter(inside))
-        }
+        let k = self.key(q);
+        let c = (k[0] * self.dims[1] + k[1]) * self.dims[2] + k[2];
+        self.slots[self.offsets[c] as usize..self.offsets[c + 1] as usize].iter().copied().filter(inside)
     }
 }
 
