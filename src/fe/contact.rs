@@ -304,7 +304,7 @@ pub struct VertexContact {
 /// they cannot cut through. Same penalty and depth as the node-to-surface pass, k = f m / dt0^2
 /// with m the face's mass at the projection; frictionless (the node pass carries friction). A
 /// vertex is behind a face only inside the face's brick (`self_contact::inside_brick`).
-/// Candidate faces come from a spatial hash, built for the step, of the ice faces within reach of
+/// Candidate faces come from a uniform grid (`FaceGrid`), built for the step, of the ice faces within reach of
 /// the body vertices that lie inside the ice's bounding box (that of `surface_nodes`, the nodes
 /// of `faces`).
 #[allow(clippy::too_many_arguments)]
@@ -352,7 +352,7 @@ pub fn rigid_vertices_on_faces(
         reference.iter_mut().for_each(|r| *r = None);
         return Vec::new();
     }
-    // Only the faces within reach of those vertices enter the step's spatial hash (a ship's
+    // Only the faces within reach of those vertices enter the step's face grid (a ship's
     // bow touches a small part of a large sheet; hashing the whole surface every step cost
     // more than the element pass).
     let (mut vlo, mut vhi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);

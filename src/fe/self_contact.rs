@@ -4,7 +4,7 @@
 //! 0.25). Broken pieces pressed together are kept from passing through each other.
 //!
 //! Search: (node, face) candidate pairs within `depth + margin` are listed from a uniform
-//! spatial hash of the faces and kept until some node has moved more than `margin / 2` since
+//! grid of the faces (`FaceGrid`) and kept until some node has moved more than `margin / 2` since
 //! the list was built (or the surface changed by erosion): a Verlet list.
 //! Narrow phase: each quad face is split into two triangles; a node penetrates a face when its
 //! projection falls inside a triangle and it lies behind it by less than `depth` (a fraction of
@@ -398,6 +398,55 @@ impl Triangle {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The face grid gives exactly the faces whose padded box holds the query point, in face
+    /// order, as a scan of every box does: faces of very different sizes (up to 20 times the
+    /// smallest, so that cells hold many small faces), some far apart (the cell grows to keep
+    /// the grid small), and points inside, on the edges of and outside the boxes.
+    #[test]
+    fn face_grid_finds_the_faces_a_scan_finds() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut x: Vec<Vec3> = Vec::new();
+        let mut faces = Vec::new();
+        for k in 0..300 {
+            let size = if k % 10 == 0 { 4.0 } else { 0.2 + 0.6 * uniform() };
+            let far = if k % 50 == 0 { 500.0 } else { 0.0 };
+            let c = [40.0 * uniform() + far, 20.0 * uniform(), 2.0 * uniform()];
+            let tilt = uniform() - 0.5;
+            let base = x.len() as u32;
+            for (a, b) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                x.push([c[0] + size * a, c[1] + size * b, c[2] + tilt * size * a]);
+            }
+            faces.push(Face { nodes: [base, base + 1, base + 2, base + 3], elements: [0, crate::fe::mesh::NO_ELEMENT] });
+        }
+        let reach = 0.15;
+        let grid = FaceGrid::new(&faces, &x, reach);
+        let (mut found, mut queries) = (0, 0);
+        for q in 0..4000 {
+            let p = if q % 4 == 0 {
+                // A corner of a padded box: on its edge.
+                face_box(&faces[q % faces.len()], &x, reach).1
+            } else {
+                [-5.0 + 560.0 * uniform().powi(4), -5.0 + 30.0 * uniform(), -2.0 + 6.0 * uniform()]
+            };
+            let scan: Vec<u32> = (0..faces.len() as u32)
+                .filter(|&f| {
+                    let (lo, hi) = face_box(&faces[f as usize], &x, reach);
+                    (0..3).all(|d| p[d] >= lo[d] && p[d] <= hi[d])
+                })
+                .collect();
+            let near: Vec<u32> = grid.near(p).collect();
+            assert_eq!(near, scan, "at {p:?}");
+            found += scan.len();
+            queries += 1;
+        }
+        // The check means something: many queries hit faces, some several.
+        assert!(found > queries / 4, "{found} hits in {queries} queries");
+    }
 
     /// A brick leaning +x by 0.2 (its top face spans x in [0.2, 1.2]): a node beside it, past
     /// its leaning side face, lies behind the top face's plane within the search depth with its
