@@ -27,7 +27,6 @@
 //! the other body (node-on-node alignment), gains or loses penalty energy
 //! (tests/ice_ice_self_contact.rs measures -4.4 % of the impact energy for offset blocks).
 
-
 use rayon::prelude::*;
 
 use crate::fe::contact::{pushing_depth, Revealed};
