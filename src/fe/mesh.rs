@@ -58,13 +58,40 @@ pub struct Mesh {
     pub element_sets: BTreeMap<String, Vec<u32>>,
 }
 
-/// Compressed node -> (element, local node) incidence, sorted by element: the fixed order in
-/// which element forces are summed at a node, independent of the thread count.
+/// Compressed node -> slot incidence (CSR). `Mesh::incidence`: (element, local node) sorted by
+/// element, the fixed order in which element forces are summed at a node, independent of the
+/// thread count.
 #[derive(Debug, Clone)]
 pub struct Incidence {
     pub offsets: Vec<u32>,
-    /// `8 * element + local_node`.
+    /// For `Mesh::incidence`, `8 * element + local_node`.
     pub slots: Vec<u32>,
+}
+
+impl Incidence {
+    /// The CSR of (node, slot) pairs: each node's slots in the order the pairs come.
+    pub fn from_pairs(n_nodes: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> Incidence {
+        let mut offsets = vec![0u32; n_nodes + 1];
+        for (n, _) in pairs.clone() {
+            offsets[n as usize + 1] += 1;
+        }
+        for i in 0..n_nodes {
+            offsets[i + 1] += offsets[i];
+        }
+        let mut fill = offsets.clone();
+        let mut slots = vec![0u32; offsets[n_nodes] as usize];
+        for (n, slot) in pairs {
+            slots[fill[n as usize] as usize] = slot;
+            fill[n as usize] += 1;
+        }
+        Incidence { offsets, slots }
+    }
+
+    /// The slots of node n.
+    #[inline]
+    pub fn of(&self, n: usize) -> &[u32] {
+        &self.slots[self.offsets[n] as usize..self.offsets[n + 1] as usize]
+    }
 }
 
 impl Mesh {
@@ -111,25 +138,8 @@ impl Mesh {
     }
 
     pub fn incidence(&self) -> Incidence {
-        let mut count = vec![0u32; self.n_nodes() + 1];
-        for hex in &self.hexes {
-            for &n in hex {
-                count[n as usize + 1] += 1;
-            }
-        }
-        for i in 0..self.n_nodes() {
-            count[i + 1] += count[i];
-        }
-        let mut fill = count.clone();
-        let mut slots = vec![0u32; count[self.n_nodes()] as usize];
-        for (e, hex) in self.hexes.iter().enumerate() {
-            for (k, &n) in hex.iter().enumerate() {
-                let at = &mut fill[n as usize];
-                slots[*at as usize] = 8 * e as u32 + k as u32;
-                *at += 1;
-            }
-        }
-        Incidence { offsets: count, slots }
+        let pairs = self.hexes.iter().enumerate().flat_map(|(e, hex)| hex.iter().enumerate().map(move |(k, &n)| (n, 8 * e as u32 + k as u32)));
+        Incidence::from_pairs(self.n_nodes(), pairs)
     }
 
     /// All faces, each once, with the elements on both sides (in element order: deterministic).

@@ -149,7 +149,7 @@ pub struct Simulation {
     pub(crate) exterior: Vec<Face>,
     /// Per node, its exterior faces in face order (CSR): the water drag is gathered at the
     /// nodes in the order a serial scatter over the faces would add it.
-    pub(crate) exterior_of_node: (Vec<u32>, Vec<u32>),
+    pub(crate) exterior_of_node: Incidence,
     /// Water drag of each exterior face in the step (scratch, kept to spare the allocation).
     face_drag: Vec<Option<Vec3>>,
     element_faces: Vec<[u32; 6]>,
@@ -253,7 +253,7 @@ impl Simulation {
             work_drivers: 0.0,
             faces,
             exterior: Vec::new(),
-            exterior_of_node: (Vec::new(), Vec::new()),
+            exterior_of_node: Incidence { offsets: Vec::new(), slots: Vec::new() },
             face_drag: Vec::new(),
             element_faces,
             element_force: vec![[[0.0; 3]; 8]; n_elements],
@@ -458,12 +458,12 @@ impl Simulation {
         // Nodal sums of element forces (in element order), buoyancy and gravity, and the
         // drag of the node's exterior faces (in face order).
         let (inc, ef, eb) = (&self.incidence, &self.element_force, &self.element_buoyancy);
-        let (mass, g, drag, (face_offsets, node_faces)) = (&self.mass, self.model.gravity, &self.face_drag, &self.exterior_of_node);
+        let (mass, g, drag, node_faces) = (&self.mass, self.model.gravity, &self.face_drag, &self.exterior_of_node);
         let (f_int, f_ext) = (&mut self.f_int, &mut self.f_ext);
         self.pool.install(|| {
             f_int.par_iter_mut().zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, (fi, fe))| {
                 let (mut sum, mut up) = ([0.0; 3], 0.0);
-                for &slot in &inc.slots[inc.offsets[n] as usize..inc.offsets[n + 1] as usize] {
+                for &slot in inc.of(n) {
                     let (e, k) = ((slot / 8) as usize, (slot % 8) as usize);
                     sum = hex8::add(sum, ef[e][k]);
                     up += eb[e];
@@ -471,7 +471,7 @@ impl Simulation {
                 *fi = sum;
                 *fe = [mass[n] * g[0], mass[n] * g[1], mass[n] * g[2] + up];
                 if !drag.is_empty() {
-                    for &k in &node_faces[face_offsets[n] as usize..face_offsets[n + 1] as usize] {
+                    for &k in node_faces.of(n) {
                         if let Some(f) = drag[k as usize] {
                             *fe = hex8::add(*fe, f);
                         }
@@ -1032,26 +1032,9 @@ impl Default for PassSummary {
     }
 }
 
-/// Node -> exterior face incidence (CSR offsets, face indices ascending).
-pub(crate) fn node_faces(faces: &[Face], n_nodes: usize) -> (Vec<u32>, Vec<u32>) {
-    let mut offsets = vec![0u32; n_nodes + 1];
-    for f in faces {
-        for &n in &f.nodes {
-            offsets[n as usize + 1] += 1;
-        }
-    }
-    for n in 0..n_nodes {
-        offsets[n + 1] += offsets[n];
-    }
-    let mut fill = offsets.clone();
-    let mut slots = vec![0u32; offsets[n_nodes] as usize];
-    for (k, f) in faces.iter().enumerate() {
-        for &n in &f.nodes {
-            slots[fill[n as usize] as usize] = k as u32;
-            fill[n as usize] += 1;
-        }
-    }
-    (offsets, slots)
+/// Node -> exterior face incidence, face indices ascending.
+pub(crate) fn node_faces(faces: &[Face], n_nodes: usize) -> Incidence {
+    Incidence::from_pairs(n_nodes, faces.iter().enumerate().flat_map(|(k, f)| f.nodes.iter().map(move |&n| (n, k as u32))))
 }
 
 /// Lumped nodal mass and volume: 1/8 of each brick's (eroded ones included), summed in
