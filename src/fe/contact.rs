@@ -30,6 +30,12 @@
 //! Once nodes have split (`fe::separation`) a point already in contact may find itself behind
 //! another face, one a crack has just exposed or turned: then the depth's growth beyond the
 //! approach (the depth the motion can have made) is revealed too and joins the reference.
+//! Erosion does the same to the contacts whose target is an ice face (rigid vertices on ice
+//! faces here, and the ice-ice contact): a vertex in contact with a brick that erodes can find
+//! itself deep behind a face of the brick beyond, which the hull's edges had entered
+//! undetected. So those contacts reveal jumps once any brick has eroded (the solver's
+//! `surface_changed`); the nodes against the rigid surface reveal them only after splits
+//! (erosion does not move the rigid surface).
 //!
 //! Clearance (a broad phase that changes no result): a node found outside a body at distance d,
 //! or inside deeper than the search depth by d, cannot reach the contact band (inside, at most

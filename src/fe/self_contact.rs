@@ -149,9 +149,10 @@ impl SelfContact {
                 best.filter(|b| !b.4).map(|(depth, tri, w, normal, _)| (n, depth, tri, w, normal))
             })
             .collect();
-        // Revealed penetrations (`contact` module header) once nodes have split (`revealing`): a
-        // node found deep behind a face, one the cracks have exposed or turned, pushes with what
-        // its motion makes. Without splits every reference stays 0 and the whole depth pushes.
+        // Revealed penetrations (`contact` module header) once the surface has changed
+        // (`revealing`: bricks eroded or nodes split): a node found deep behind a face, one
+        // that erosion or a crack has exposed or turned, pushes with what its motion makes.
+        // Before any change every reference stays 0 and the whole depth pushes.
         self.calls += 1;
         if self.revealed.len() < x.len() {
             self.revealed.resize(x.len(), (0, None));

@@ -310,6 +310,17 @@ impl Simulation {
         !self.separation.parents.is_empty()
     }
 
+    /// Whether the ice surface has changed (bricks eroded or nodes split). The contacts whose
+    /// target is an ice face (rigid vertices on ice faces, ice-ice) then reveal penetrations:
+    /// erosion exposes faces behind which a hull vertex or an ice node already sits, deeper
+    /// than its motion allows (the hull's edges and crushed bricks pass between nodes
+    /// undetected). Pushing such a depth at once put 0.1-0.2 GN on one node of Aalto test 403
+    /// at 0.8 m and sent it off at 200-300 m/s (validation/uikku_level_ice/README.md, session
+    /// 16). The nodes against the rigid surface need no such rule: erosion does not move it.
+    fn surface_changed(&self) -> bool {
+        self.split_any() || self.eroded_count > 0
+    }
+
     /// Whether any contact (rigid bodies or ice-ice) is active.
     fn has_contact(&self) -> bool {
         !self.contacts.is_empty() || self.self_contact.is_some()
@@ -543,7 +554,7 @@ impl Simulation {
         if dt <= 0.0 {
             return;
         }
-        let revealing = self.split_any();
+        let (revealing, surface_changed) = (self.split_any(), self.surface_changed());
         for (c, contact) in self.contacts.iter().enumerate() {
             let body = &self.rigid_bodies[c];
             let inp = ContactInput {
@@ -576,7 +587,7 @@ impl Simulation {
             }
             // Rigid vertices that entered the ice between its nodes.
             let vertex_hits = self.pool.install(|| {
-                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.surface_nodes, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.penalty_dt, revealing, &mut self.vertex_reference[c])
+                contact::rigid_vertices_on_faces(contact, body, &self.exterior, &self.surface_nodes, &self.model.mesh.hexes, &self.x, &self.v, &self.mass, dt, self.penalty_dt, surface_changed, &mut self.vertex_reference[c])
             });
             for vc in &vertex_hits {
                 force = hex8::add(force, vc.force);
@@ -626,7 +637,7 @@ impl Simulation {
     /// Self-contact forces: node and face nodes get equal and opposite forces; they count as
     /// contact forces on the ice (the contact energy is their negative work).
     fn ice_ice_contact(&mut self, dt: f64) {
-        let revealing = self.split_any();
+        let revealing = self.surface_changed();
         let Some((params, sc)) = self.self_contact.as_mut() else { return };
         let (nodes, faces, hexes) = (&self.surface_nodes, &self.exterior, &self.model.mesh.hexes);
         let family = &self.family;
