@@ -1,16 +1,17 @@
 //! Rigid corner driven into an eroding ice block: the energy balance holds through erosion.
 //!
 //! Reference: conservation of energy, E_kin + E_int + E_hg + E_contact + E_eroded = W_ext
-//! (fe-algorithms.md section 7; the solver's `energy_error`). A cube's corner (0.3 m half
-//! edge, turned so that a vertex leads) is driven at 5 m/s into a block of seed 002 ice
-//! (0.1 m bricks, fixed base) and crushes it: bricks erode under the corner, exposing faces
-//! that the cube's vertices and edges have already passed. Before session 16 the rigid-vertex
-//! contact pushed such revealed depths out at once (solver `surface_changed`), which injected
-//! energy: in Aalto test 403 at 0.8 m single nodes took 0.1-0.2 GN and the contact energy went
-//! negative (-103 MJ by 58 s). Tolerance: the contact energy stays above -1 % of the work the
-//! driver has done, and the energy error below 1 % (the penalty contact is conservative up to
-//! the trapezoid-vs-central-difference timing, measured 1e-5..1e-3 in the other contact
-//! tests).
+//! (fe-algorithms.md section 7; the solver's `energy_error`). A cube (0.3 m half edge, turned
+//! so that a vertex leads) is driven at 5 m/s for 0.08 s into a block of seed 002 ice (0.1 m
+//! bricks, 0.5 m deep, fixed base) and crushes it: bricks erode under the corner, exposing
+//! faces that the cube's vertices and edges have already passed. Before session 16 the
+//! rigid-vertex and ice-ice contacts pushed such revealed depths out at once (now: solver
+//! `surface_changed`), which injected energy: here the contact energy fell to -8.1 kJ, -4.9 %
+//! of the driver's 164.5 kJ (80 bricks eroded, energy error 8.1e-4); with the rule it never
+//! goes below 0 (70 eroded, energy error 4.3e-5). In Aalto test 403 at 0.8 m single nodes took
+//! 0.1-0.2 GN and the contact energy went to -103 MJ by 58 s. Tolerance: the contact energy
+//! stays above -1 % of the driver's work (a frictional penalty contact stores and dissipates,
+//! it does not give), and the energy error below 1 %.
 
 use shipice::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use shipice::fe::element::KernelParams;
@@ -29,7 +30,8 @@ fn rotation_onto(a: [f64; 3], b: [f64; 3]) -> [[f64; 3]; 3] {
     std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             let kk: f64 = (0..3).map(|m| kx[i][m] * kx[m][j]).sum();
-            f64::from(u8::from(i == j)) + s * kx[i][j] + (1.0 - c) * kk
+            let identity = if i == j { 1.0 } else { 0.0 };
+            identity + s * kx[i][j] + (1.0 - c) * kk
         })
     })
 }
