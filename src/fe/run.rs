@@ -314,7 +314,8 @@ fn summary(
             "elements": sim.timing.elements_s / sim.timing.steps_s.max(1e-12),
             "contact": sim.timing.contact_s / sim.timing.steps_s.max(1e-12),
             "self_contact": sim.timing.self_contact_s / sim.timing.steps_s.max(1e-12),
-            "nodes_and_rest": 1.0 - (sim.timing.elements_s + sim.timing.contact_s) / sim.timing.steps_s.max(1e-12),
+            "thickness_inertia": sim.timing.thickness_inertia_s / sim.timing.steps_s.max(1e-12),
+            "nodes_and_rest": 1.0 - (sim.timing.elements_s + sim.timing.contact_s + sim.timing.thickness_inertia_s) / sim.timing.steps_s.max(1e-12),
             "output_and_setup_s": wall - sim.timing.steps_s,
         },
         "energy": {

@@ -68,6 +68,8 @@ pub struct Timing {
     pub contact_s: f64,
     /// The part of `contact_s` spent in the ice-ice self-contact.
     pub self_contact_s: f64,
+    /// The solve of the sheet's thickness inertia (`fe::thickness_inertia`).
+    pub thickness_inertia_s: f64,
 }
 
 /// Limits of the numerical watchdog.
@@ -565,9 +567,11 @@ impl Simulation {
             )
         });
         if let Some(ti) = &mut self.thickness_inertia {
+            let started = Instant::now();
             let prescribed = &self.prescribed;
             let free = |n: usize, d: usize| prescribed[n][d] == FREE;
             self.pool.install(|| ti.solve(&self.x, &self.mass, free, &mut self.a, &mut self.reaction, &mut self.f_ext));
+            self.timing.thickness_inertia_s += started.elapsed().as_secs_f64();
         }
         for (b, bc) in self.model.velocity_bcs.iter().enumerate() {
             let mut total = [0.0; 3];
