@@ -187,8 +187,8 @@ mod tests {
     }
 
     #[test]
-    fn default_case_loads() {
-        let loaded = load(None, &[]).expect("default case must load");
+    fn default_case_loads() -> Result<(), Box<dyn std::error::Error>> {
+        let loaded = load(None, &[]).map_err(|e| format!("default case must load: {e}"))?;
         let case = &loaded.case;
         assert_eq!(loaded.source_name, "<default case>");
         assert_eq!(case.mode, Mode::Fe);
@@ -199,38 +199,42 @@ mod tests {
         assert_eq!(case.fe.layers, 2);
         assert!(case.fe.compare_reduced);
         assert_eq!(case.run.end_time, 15.0);
+        Ok(())
     }
 
     #[test]
-    fn empty_file_gives_schema_defaults() {
-        let loaded = load_str("", "empty.toml", &[]).expect("empty case must load");
+    fn empty_file_gives_schema_defaults() -> Result<(), Box<dyn std::error::Error>> {
+        let loaded = load_str("", "empty.toml", &[]).map_err(|e| format!("empty case must load: {e}"))?;
         assert_eq!(loaded.case, Case::default());
+        Ok(())
     }
 
     #[test]
-    fn overrides_apply() {
+    fn overrides_apply() -> Result<(), Box<dyn std::error::Error>> {
         let ov = sets(&[
             "ice.thickness=0.77",
             "fe.material.yield_stress=3e6",
             "mode=\"reduced\"",
         ]);
-        let case = load(None, &ov).expect("overrides must apply").case;
+        let case = load(None, &ov).map_err(|e| format!("overrides must apply: {e}"))?.case;
         assert_eq!(case.ice.thickness, 0.77);
         assert_eq!(case.fe.material.yield_stress, 3e6);
         assert_eq!(case.mode, Mode::Reduced);
+        Ok(())
     }
 
     #[test]
-    fn unquoted_string_and_integer_overrides() {
+    fn unquoted_string_and_integer_overrides() -> Result<(), Box<dyn std::error::Error>> {
         let ov = sets(&[
             "mode=reduced",
             "fe.material.density = 900",
             "title=Uikku test 301",
         ]);
-        let case = load(None, &ov).expect("overrides must apply").case;
+        let case = load(None, &ov).map_err(|e| format!("overrides must apply: {e}"))?.case;
         assert_eq!(case.mode, Mode::Reduced);
         assert_eq!(case.ice_density_fe(), 900.0);
         assert_eq!(case.title, "Uikku test 301");
+        Ok(())
     }
 
     #[test]
@@ -262,13 +266,14 @@ mod tests {
     }
 
     #[test]
-    fn resolved_toml_round_trips() {
+    fn resolved_toml_round_trips() -> Result<(), Box<dyn std::error::Error>> {
         let loaded =
-            load(None, &sets(&["ship.speed=1.0", "fe.material.density=905"])).expect("loads");
+            load(None, &sets(&["ship.speed=1.0", "fe.material.density=905"])).map_err(|e| format!("loads: {e}"))?;
         let again =
-            load_str(&loaded.resolved_toml, "resolved.toml", &[]).expect("resolved case must load");
+            load_str(&loaded.resolved_toml, "resolved.toml", &[]).map_err(|e| format!("resolved case must load: {e}"))?;
         assert_eq!(again.case, loaded.case);
         assert!(loaded.resolved_toml.contains("yield_stress"));
+        Ok(())
     }
 
     #[test]
@@ -288,14 +293,14 @@ mod tests {
     }
 
     #[test]
-    fn every_key_is_documented() {
+    fn every_key_is_documented() -> Result<(), Box<dyn std::error::Error>> {
         let doc = include_str!("../../docs/case-reference.md");
         let mut case = Case::default();
         case.ship.hull_file = Some(PathBuf::from("hull.stl"));
         case.fe.material.density = Some(910.0);
         case.fe.sheet.length = Some(50.0);
         case.fe.sheet.width = Some(80.0);
-        let table = toml::Table::try_from(case).expect("the case serializes");
+        let table = toml::Table::try_from(case).map_err(|e| format!("the case serializes: {e}"))?;
         let mut stack = vec![(String::new(), &table)];
         while let Some((prefix, table)) = stack.pop() {
             for (key, value) in table {
@@ -315,5 +320,6 @@ mod tests {
                 }
             }
         }
+        Ok(())
     }
 }

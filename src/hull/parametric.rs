@@ -588,12 +588,13 @@ mod tests {
     }
 
     #[test]
-    fn mesh_is_built_outward_without_flipping() {
+    fn mesh_is_built_outward_without_flipping() -> Result<(), Box<dyn std::error::Error>> {
         let p = HullParticulars::uikku();
-        let lay = layout(&p, HullResolution { stations: 40, points_per_section: 12 }).unwrap();
+        let lay = layout(&p, HullResolution { stations: 40, points_per_section: 12 })?;
         let (v, t) = build(&Shape::new(&p, 2.0), &lay);
         assert!(raw_volume(&v, &t) > 0.0);
-        TriSurface::new(v, t).unwrap();
+        TriSurface::new(v, t)?;
+        Ok(())
     }
 
     #[test]

@@ -279,10 +279,11 @@ mod tests {
     }
 
     #[test]
-    fn tetrahedron_is_valid_with_volume_one_sixth() {
+    fn tetrahedron_is_valid_with_volume_one_sixth() -> Result<(), Box<dyn std::error::Error>> {
         let (v, t) = tetra();
-        let s = TriSurface::new(v, t).unwrap();
+        let s = TriSurface::new(v, t)?;
         assert!((s.signed_volume() - 1.0 / 6.0).abs() < 1e-15);
+        Ok(())
     }
 
     #[test]

@@ -120,41 +120,41 @@ mod tests {
         sorted(items.iter().map(|(n, _)| n.clone()).collect())
     }
 
-    fn check_attrs(loc: &Location, attrs: &[(String, Attr)]) {
+    fn check_attrs(loc: &Location, attrs: &[(String, Attr)]) -> Result<(), Box<dyn std::error::Error>> {
         assert_eq!(
-            sorted(loc.attr_names().unwrap()),
+            sorted(loc.attr_names()?),
             names(attrs),
             "attrs of {}",
             loc.name()
         );
         for (n, expected) in attrs {
-            let a = loc.attr(n).unwrap();
+            let a = loc.attr(n)?;
             match expected {
-                Attr::F64(x) => assert_eq!(a.read_scalar::<f64>().unwrap(), *x),
-                Attr::I64(x) => assert_eq!(a.read_scalar::<i64>().unwrap(), *x),
-                Attr::Str(s) => assert_eq!(a.read_scalar::<VarLenUnicode>().unwrap().as_str(), s),
-                Attr::F64s(v) => assert_eq!(&a.read_raw::<f64>().unwrap(), v),
+                Attr::F64(x) => assert_eq!(a.read_scalar::<f64>()?, *x),
+                Attr::I64(x) => assert_eq!(a.read_scalar::<i64>()?, *x),
+                Attr::Str(s) => assert_eq!(a.read_scalar::<VarLenUnicode>()?.as_str(), s),
+                Attr::F64s(v) => assert_eq!(&a.read_raw::<f64>()?, v),
             }
         }
+        Ok(())
     }
 
-    fn check_dataset(ds: &H5Dataset, d: &Dataset) {
+    fn check_dataset(ds: &H5Dataset, d: &Dataset) -> Result<(), Box<dyn std::error::Error>> {
         assert_eq!(ds.shape(), d.shape);
         assert!(!ds.is_chunked(), "{} should be contiguous", ds.name());
         match &d.data {
-            Data::F64(v) => assert_eq!(&ds.read_raw::<f64>().unwrap(), v),
-            Data::I64(v) => assert_eq!(&ds.read_raw::<i64>().unwrap(), v),
-            Data::U8(v) => assert_eq!(&ds.read_raw::<u8>().unwrap(), v),
+            Data::F64(v) => assert_eq!(&ds.read_raw::<f64>()?, v),
+            Data::I64(v) => assert_eq!(&ds.read_raw::<i64>()?, v),
+            Data::U8(v) => assert_eq!(&ds.read_raw::<u8>()?, v),
         }
-        check_attrs(ds, &d.attrs);
+        check_attrs(ds, &d.attrs)
     }
 
-    fn check_group(h: &H5Group, g: &Group) {
-        check_attrs(h, &g.attrs);
+    fn check_group(h: &H5Group, g: &Group) -> Result<(), Box<dyn std::error::Error>> {
+        check_attrs(h, &g.attrs)?;
         assert_eq!(
             sorted(
-                h.datasets()
-                    .unwrap()
+                h.datasets()?
                     .iter()
                     .map(|d| base(&d.name()))
                     .collect()
@@ -163,8 +163,7 @@ mod tests {
         );
         assert_eq!(
             sorted(
-                h.groups()
-                    .unwrap()
+                h.groups()?
                     .iter()
                     .map(|g| base(&g.name()))
                     .collect()
@@ -172,11 +171,12 @@ mod tests {
             names(&g.groups)
         );
         for (n, d) in &g.datasets {
-            check_dataset(&h.dataset(n).unwrap(), d);
+            check_dataset(&h.dataset(n)?, d)?;
         }
         for (n, sub) in &g.groups {
-            check_group(&h.group(n).unwrap(), sub);
+            check_group(&h.group(n)?, sub)?;
         }
+        Ok(())
     }
 
     fn base(path: &str) -> String {
@@ -184,12 +184,14 @@ mod tests {
     }
 
     #[test]
-    fn round_trip_through_hdf5_c_library() {
-        let dir = Scratch::new("clib");
+    fn round_trip_through_hdf5_c_library() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = Scratch::new("clib")?;
         let path = dir.path("roundtrip.h5");
-        let tree = sample_tree();
-        CLibWriter.write_file(&path, &tree).unwrap();
-        check_group(&File::open(&path).unwrap(), &tree);
+        let tree = sample_tree()?;
+        CLibWriter.write_file(&path, &tree)?;
+        let file = File::open(&path)?;
+        check_group(&file, &tree)?;
+        Ok(())
     }
 
     fn strip_string_attrs(g: &mut Group) {
@@ -206,12 +208,14 @@ mod tests {
     /// character type (libhdf5 uses H5T_C_S1, ASCII), and libhdf5 1.10.8 finds
     /// no conversion path from it to `VarLenUnicode`. Everything else must read.
     #[test]
-    fn c_library_reads_pure_rust_file_except_strings() {
-        let dir = Scratch::new("clib-cross");
+    fn c_library_reads_pure_rust_file_except_strings() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = Scratch::new("clib-cross")?;
         let path = dir.path("from_pure.h5");
-        let mut tree = sample_tree();
+        let mut tree = sample_tree()?;
         strip_string_attrs(&mut tree);
-        crate::io::PureRustWriter.write_file(&path, &tree).unwrap();
-        check_group(&File::open(&path).unwrap(), &tree);
+        crate::io::PureRustWriter.write_file(&path, &tree)?;
+        let file = File::open(&path)?;
+        check_group(&file, &tree)?;
+        Ok(())
     }
 }

@@ -40,15 +40,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn summary_round_trips_as_pretty_json() {
-        let dir = test_util::Scratch::new("summary");
+    fn summary_round_trips_as_pretty_json() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = test_util::Scratch::new("summary")?;
         let path = dir.path("summary.json");
         let v =
             serde_json::json!({"case": "level_ice", "steps": 1200, "peak_force_N": [1.5e6, 2.0e5]});
-        write_summary(&path, &v).unwrap();
-        let text = std::fs::read_to_string(&path).unwrap();
+        write_summary(&path, &v)?;
+        let text = std::fs::read_to_string(&path)?;
         assert!(text.contains("\n  \"case\": \"level_ice\""));
-        assert_eq!(serde_json::from_str::<serde_json::Value>(&text).unwrap(), v);
+        assert_eq!(serde_json::from_str::<serde_json::Value>(&text)?, v);
         assert!(!writer::tmp_path(&path).exists());
+        Ok(())
     }
 }

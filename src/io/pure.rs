@@ -146,65 +146,69 @@ mod tests {
         sorted(items.iter().map(|(n, _)| n.clone()).collect())
     }
 
-    fn check_attr(a: &H5Attribute, expected: &Attr) {
+    fn check_attr(a: &H5Attribute, expected: &Attr) -> Result<(), Box<dyn std::error::Error>> {
         match expected {
-            Attr::F64(x) => assert_eq!(a.read_numeric::<f64>().unwrap(), *x),
-            Attr::I64(x) => assert_eq!(a.read_numeric::<i64>().unwrap(), *x),
-            Attr::Str(s) => assert_eq!(&a.read_string().unwrap(), s),
-            Attr::F64s(v) => assert_eq!(&a.read_numeric_as::<f64>().unwrap(), v),
+            Attr::F64(x) => assert_eq!(a.read_numeric::<f64>()?, *x),
+            Attr::I64(x) => assert_eq!(a.read_numeric::<i64>()?, *x),
+            Attr::Str(s) => assert_eq!(&a.read_string()?, s),
+            Attr::F64s(v) => assert_eq!(&a.read_numeric_as::<f64>()?, v),
         }
+        Ok(())
     }
 
-    fn check_dataset(ds: &H5Dataset, d: &Dataset) {
+    fn check_dataset(ds: &H5Dataset, d: &Dataset) -> Result<(), Box<dyn std::error::Error>> {
         assert_eq!(ds.shape(), d.shape);
         match &d.data {
-            Data::F64(v) => assert_eq!(&ds.read_raw::<f64>().unwrap(), v),
-            Data::I64(v) => assert_eq!(&ds.read_raw::<i64>().unwrap(), v),
-            Data::U8(v) => assert_eq!(&ds.read_raw::<u8>().unwrap(), v),
+            Data::F64(v) => assert_eq!(&ds.read_raw::<f64>()?, v),
+            Data::I64(v) => assert_eq!(&ds.read_raw::<i64>()?, v),
+            Data::U8(v) => assert_eq!(&ds.read_raw::<u8>()?, v),
         }
-        assert_eq!(sorted(ds.attr_names().unwrap()), names(&d.attrs));
+        assert_eq!(sorted(ds.attr_names()?), names(&d.attrs));
         for (n, a) in &d.attrs {
-            check_attr(&ds.attr(n).unwrap(), a);
+            check_attr(&ds.attr(n)?, a)?;
         }
+        Ok(())
     }
 
-    fn check_group(f: &H5File, h: &H5Group, g: &Group) {
+    fn check_group(f: &H5File, h: &H5Group, g: &Group) -> Result<(), Box<dyn std::error::Error>> {
         assert_eq!(
-            sorted(h.attr_names().unwrap()),
+            sorted(h.attr_names()?),
             names(&g.attrs),
             "attrs of {}",
             h.name()
         );
         assert_eq!(
-            sorted(h.dataset_names().unwrap()),
+            sorted(h.dataset_names()?),
             names(&g.datasets),
             "datasets of {}",
             h.name()
         );
         assert_eq!(
-            sorted(h.group_names().unwrap()),
+            sorted(h.group_names()?),
             names(&g.groups),
             "groups of {}",
             h.name()
         );
         for (n, a) in &g.attrs {
-            check_attr(&h.attr(n).unwrap(), a);
+            check_attr(&h.attr(n)?, a)?;
         }
         for (n, d) in &g.datasets {
-            check_dataset(&f.dataset(&child_path(h, n)).unwrap(), d);
+            check_dataset(&f.dataset(&child_path(h, n))?, d)?;
         }
         for (n, sub) in &g.groups {
-            check_group(f, &h.group(n).unwrap(), sub);
+            check_group(f, &h.group(n)?, sub)?;
         }
+        Ok(())
     }
 
     #[test]
-    fn round_trip_through_rust_hdf5_reader() {
-        let dir = Scratch::new("pure");
+    fn round_trip_through_rust_hdf5_reader() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = Scratch::new("pure")?;
         let path = dir.path("roundtrip.h5");
-        let tree = sample_tree();
-        PureRustWriter.write_file(&path, &tree).unwrap();
-        let f = H5File::open(&path).unwrap();
-        check_group(&f, &f.root_group(), &tree);
+        let tree = sample_tree()?;
+        PureRustWriter.write_file(&path, &tree)?;
+        let f = H5File::open(&path)?;
+        check_group(&f, &f.root_group(), &tree)?;
+        Ok(())
     }
 }

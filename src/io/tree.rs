@@ -269,7 +269,7 @@ mod tests {
     }
 
     #[test]
-    fn group_mut_creates_nested_groups_once() {
+    fn group_mut_creates_nested_groups_once() -> Result<(), Box<dyn std::error::Error>> {
         let mut root = Group::default();
         root.group_mut("a/b/c").set_attr("x", Attr::I64(1));
         root.group_mut("/a/b/").set_attr("y", Attr::I64(2));
@@ -277,34 +277,35 @@ mod tests {
         assert_eq!(root.get_group("a/b").map(|g| g.attrs.len()), Some(1));
         assert_eq!(root.get_group("a/b/c").map(|g| g.attrs.len()), Some(1));
         assert!(root.get_group("a/x").is_none());
-        assert!(std::ptr::eq(root.get_group("").unwrap(), &root));
+        assert!(std::ptr::eq(root.get_group("").ok_or("no root group")?, &root));
+        Ok(())
     }
 
     #[test]
-    fn put_and_set_attr_replace() {
+    fn put_and_set_attr_replace() -> Result<(), Box<dyn std::error::Error>> {
         let mut root = Group::default();
-        root.put("mesh/coordinates", Dataset::f64(&[1], vec![1.0]).unwrap());
+        root.put("mesh/coordinates", Dataset::f64(&[1], vec![1.0])?);
         root.put(
             "mesh/coordinates",
-            Dataset::f64(&[2], vec![1.0, 2.0]).unwrap(),
+            Dataset::f64(&[2], vec![1.0, 2.0])?,
         );
         root.set_attr("t", Attr::F64(1.0));
         root.set_attr("t", Attr::F64(2.0));
-        assert_eq!(root.get_group("mesh").unwrap().datasets.len(), 1);
-        assert_eq!(root.get_dataset("mesh/coordinates").unwrap().shape, vec![2]);
+        assert_eq!(root.get_group("mesh").ok_or("no group mesh")?.datasets.len(), 1);
+        assert_eq!(root.get_dataset("mesh/coordinates").ok_or("no dataset mesh/coordinates")?.shape, vec![2]);
         assert_eq!(root.attrs, vec![("t".to_string(), Attr::F64(2.0))]);
         assert!(root.get_dataset("mesh/none").is_none());
-        let d = Dataset::u8(&[1], vec![1])
-            .unwrap()
+        let d = Dataset::u8(&[1], vec![1])?
             .with_attr("a", Attr::I64(1))
             .with_attr("a", Attr::I64(2));
         assert_eq!(d.attrs, vec![("a".to_string(), Attr::I64(2))]);
+        Ok(())
     }
 
     #[test]
-    fn validate_rejects_bad_trees() {
+    fn validate_rejects_bad_trees() -> Result<(), Box<dyn std::error::Error>> {
         let mut root = Group::default();
-        root.put("g/d", Dataset::f64(&[1], vec![1.0]).unwrap());
+        root.put("g/d", Dataset::f64(&[1], vec![1.0])?);
         assert!(root.validate().is_ok());
 
         let mut bad = root.clone();
@@ -328,5 +329,6 @@ mod tests {
         let mut bad = root;
         bad.set_attr("s", Attr::Str("x\0y".into()));
         assert!(bad.validate().is_err());
+        Ok(())
     }
 }

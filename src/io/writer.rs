@@ -112,11 +112,11 @@ mod tests {
     use crate::io::test_util::Scratch;
     use crate::io::{Attr, Dataset};
 
-    fn tree() -> Group {
+    fn tree() -> Result<Group, Box<dyn std::error::Error>> {
         let mut root = Group::default();
         root.set_attr("title", Attr::Str("t".into()));
-        root.put("d", Dataset::f64(&[2], vec![1.0, 2.0]).unwrap());
-        root
+        root.put("d", Dataset::f64(&[2], vec![1.0, 2.0])?);
+        Ok(root)
     }
 
     #[test]
@@ -128,40 +128,43 @@ mod tests {
     }
 
     #[test]
-    fn write_atomic_replaces_and_leaves_no_tmp() {
-        let dir = Scratch::new("replace");
+    fn write_atomic_replaces_and_leaves_no_tmp() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = Scratch::new("replace")?;
         let path = dir.path("r.h5");
-        fs::write(&path, b"old").unwrap();
-        write_atomic(&PureRustWriter, &path, &tree()).unwrap();
-        assert!(fs::read(&path).unwrap().starts_with(b"\x89HDF\r\n\x1a\n"));
+        fs::write(&path, b"old")?;
+        write_atomic(&PureRustWriter, &path, &tree()?)?;
+        assert!(fs::read(&path)?.starts_with(b"\x89HDF\r\n\x1a\n"));
         assert!(!tmp_path(&path).exists());
+        Ok(())
     }
 
     #[test]
-    fn failed_write_keeps_old_file_and_removes_tmp() {
-        let dir = Scratch::new("keep");
+    fn failed_write_keeps_old_file_and_removes_tmp() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = Scratch::new("keep")?;
         let path = dir.path("keep.h5");
-        fs::write(&path, b"old").unwrap();
-        let mut bad = tree();
+        fs::write(&path, b"old")?;
+        let mut bad = tree()?;
         bad.datasets[0].1.shape = vec![3];
         let e = write_atomic(&*default_writer(), &path, &bad).unwrap_err();
         assert!(
             e.to_string().contains("keep.h5.tmp: dataset /d: shape [3]"),
             "{e}"
         );
-        assert_eq!(fs::read(&path).unwrap(), b"old");
+        assert_eq!(fs::read(&path)?, b"old");
         assert!(!tmp_path(&path).exists());
+        Ok(())
     }
 
     #[test]
-    fn error_names_the_file_when_directory_is_missing() {
-        let dir = Scratch::new("missing");
+    fn error_names_the_file_when_directory_is_missing() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = Scratch::new("missing")?;
         let path = dir.path("no/such/dir/r.h5");
-        let e = write_atomic(&*default_writer(), &path, &tree()).unwrap_err();
+        let e = write_atomic(&*default_writer(), &path, &tree()?).unwrap_err();
         assert!(
             e.to_string()
                 .starts_with(&tmp_path(&path).display().to_string()),
             "{e}"
         );
+        Ok(())
     }
 }

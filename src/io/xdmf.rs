@@ -250,15 +250,14 @@ mod tests {
     }
 
     #[test]
-    fn frame_with_coordinates_uses_them_as_geometry() {
+    fn frame_with_coordinates_uses_them_as_geometry() -> Result<(), Box<dyn std::error::Error>> {
         let s = xdmf_text(
             &mesh(),
             &[frame(
                 0.5,
                 &[("coordinates", 3), ("displacement", 3), ("temp", 1)],
             )],
-        )
-        .unwrap();
+        )?;
         assert!(s.contains("<Time Value=\"0.5\"/>"));
         assert!(s.contains("Dimensions=\"2 8\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">r&amp;d.h5:/mesh/hexahedra<"));
         assert!(s.contains(concat!(
@@ -274,12 +273,14 @@ mod tests {
         assert!(
             s.contains("<Attribute Name=\"stress_vm\" AttributeType=\"Scalar\" Center=\"Cell\">")
         );
+        Ok(())
     }
 
     #[test]
-    fn frame_without_coordinates_uses_initial_coordinates() {
-        let s = xdmf_text(&mesh(), &[frame(0.0, &[("displacement", 3)])]).unwrap();
+    fn frame_without_coordinates_uses_initial_coordinates() -> Result<(), Box<dyn std::error::Error>> {
+        let s = xdmf_text(&mesh(), &[frame(0.0, &[("displacement", 3)])])?;
         assert!(s.contains(">r&amp;d.h5:/mesh/coordinates</DataItem>\n        </Geometry>"));
+        Ok(())
     }
 
     #[test]
@@ -295,8 +296,8 @@ mod tests {
     }
 
     #[test]
-    fn write_xdmf_writes_the_file_and_names_it_on_error() {
-        let dir = crate::io::test_util::Scratch::new("xdmf");
+    fn write_xdmf_writes_the_file_and_names_it_on_error() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = crate::io::test_util::Scratch::new("xdmf")?;
         let path = dir.path("r.xdmf");
         write_xdmf(
             &path,
@@ -306,13 +307,13 @@ mod tests {
             "mesh/coordinates",
             "mesh/hexahedra",
             &[frame(0.0, &[])],
-        )
-        .unwrap();
-        assert!(std::fs::read_to_string(&path).unwrap().starts_with("<?xml"));
+        )?;
+        assert!(std::fs::read_to_string(&path)?.starts_with("<?xml"));
         let e = write_xdmf(&path, "r.h5", 0, 2, "c", "h", &[]).unwrap_err();
         assert!(
             e.to_string().starts_with(&path.display().to_string()),
             "{e}"
         );
+        Ok(())
     }
 }
