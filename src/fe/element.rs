@@ -102,7 +102,7 @@ pub enum Event {
 /// writes its nodal forces (internal + hourglass; the force on the node). Returns the stable
 /// element step and the event. `zeta_inertia` is the factor on the inertia of the brick's
 /// stretching along zeta (`fe::thickness_inertia`; 1 for the lumped mass alone).
-#[inline]
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub fn step<M: Material>(
     mat: &M,
@@ -269,7 +269,7 @@ pub fn step<M: Material>(
 /// one that took Q against the shear: 1.12 times for the 1.6-4.2 m x 0.52 m bricks (the shear
 /// alone sets it), 1.04 times for the 0.8 x 0.8 x 0.315 m bricks of the 0.63 m sheet (the damped
 /// normal strains set it); the 0.8 x 0.8 x 0.52 m bricks, set by their normal strains, keep theirs.
-#[inline]
+#[inline(always)]
 fn free_brick_speed((lambda, mu): (f64, f64), rho: f64, edges: [f64; 3], zeta_inertia: f64) -> (f64, f64) {
     let w2 = edges.map(|a| 1.0 / (a * a));
     let mut scaled = w2;

@@ -115,36 +115,34 @@ pub const NATURAL: [[f64; 8]; 3] = [
 ];
 
 /// Columns of the Jacobian at the brick's centre, dx/dxi_m = (1/8) sum_k xi_mk x_k.
-#[inline]
+#[inline(always)]
 pub fn centre_jacobian(x: &[Vec3; 8]) -> [Vec3; 3] {
-    std::array::from_fn(|m| {
-        let mut c = [0.0; 3];
+    let mut jac = [[0.0; 3]; 3];
+    for (m, c) in jac.iter_mut().enumerate() {
         for k in 0..8 {
             for i in 0..3 {
                 c[i] += 0.125 * NATURAL[m][k] * x[k][i];
             }
         }
-        c
-    })
+    }
+    jac
 }
 
 /// Edge lengths of the brick along its natural directions, a_m = 2 |dx/dxi_m| from the centre
 /// Jacobian (for a parallelepiped, its edges).
-#[inline]
+#[inline(always)]
 pub fn edge_lengths(jac: &[Vec3; 3]) -> [f64; 3] {
     jac.map(|c| 2.0 * dot(c, c).sqrt())
 }
 
 /// Largest face area, for the characteristic length L_e = V / A_max (LS-DYNA solids).
-#[inline]
+#[inline(always)]
 pub fn max_face_area(x: &[Vec3; 8]) -> f64 {
-    let max_sq = crate::fe::mesh::HEX_FACES
-        .iter()
-        .map(|f| {
-            let n = cross(sub(x[f[2]], x[f[0]]), sub(x[f[3]], x[f[1]]));
-            dot(n, n)
-        })
-        .fold(0.0, f64::max);
+    let mut max_sq: f64 = 0.0;
+    for f in &crate::fe::mesh::HEX_FACES {
+        let n = cross(sub(x[f[2]], x[f[0]]), sub(x[f[3]], x[f[1]]));
+        max_sq = max_sq.max(dot(n, n));
+    }
     0.5 * max_sq.sqrt()
 }
 

@@ -201,7 +201,7 @@ pub struct Elastic {
 }
 
 impl Material for Elastic {
-    #[inline]
+    #[inline(always)]
     fn update(&self, mp: &mut MaterialPoint, de: &Sym, vol_ratio: f64) -> bool {
         add_elastic_deviator(&mut mp.deviator, de, self.shear);
         mp.pressure = log_pressure(self.bulk, vol_ratio);
@@ -278,7 +278,7 @@ impl ElasticPlasticFailure {
 }
 
 impl Material for ElasticPlasticFailure {
-    #[inline]
+    #[inline(always)]
     fn update(&self, mp: &mut MaterialPoint, de: &Sym, vol_ratio: f64) -> bool {
         let p = log_pressure(self.bulk, vol_ratio);
         if mp.failed {

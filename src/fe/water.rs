@@ -29,9 +29,12 @@ pub struct Water {
 
 impl Water {
     /// Upward buoyant force per node of an element (1/8 of rho_w g V_sub).
-    #[inline]
+    #[inline(always)]
     pub fn nodal_buoyancy(&self, x: &[Vec3; 8], volume: f64) -> f64 {
-        let (lo, hi) = x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[2]), hi.max(p[2])));
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for p in x {
+            (lo, hi) = (lo.min(p[2]), hi.max(p[2]));
+        }
         let phi = ((self.level - lo) / (hi - lo).max(1e-12)).clamp(0.0, 1.0);
         0.125 * self.density * self.gravity * volume * phi
     }
