@@ -1012,6 +1012,7 @@ fn element_loop<M: Material>(
 ) -> PassSummary {
     const CHUNK: usize = 256;
     let wide = wide_vectors();
+    let input = PassInput { mat, kernel, water, mesh, x, v, dt };
     let chunks: Vec<PassSummary> = elements
         .par_chunks_mut(CHUNK)
         .zip(forces.par_chunks_mut(CHUNK))
@@ -1024,9 +1025,9 @@ fn element_loop<M: Material>(
             if wide {
                 // SAFETY: `wide_vectors` found AVX2 and FMA on this CPU.
                 #[cfg(target_arch = "x86_64")]
-                return unsafe { chunk_pass_avx2(mat, &kernel, water, mesh, x, v, dt, chunk) };
+                return unsafe { chunk_pass_avx2(&input, chunk) };
             }
-            chunk_pass(mat, &kernel, water, mesh, x, v, dt, chunk)
+            chunk_pass(&input, chunk)
         })
         .collect();
     // Combined in chunk order: the sums do not depend on the thread count.
@@ -1051,6 +1052,18 @@ fn wide_vectors() -> bool {
     false
 }
 
+/// What every chunk of the element pass reads: the material, the kernel's parameters and the
+/// thickness-inertia factor, the water, the mesh, positions, half-step velocities and the step.
+struct PassInput<'a, M> {
+    mat: &'a M,
+    kernel: (element::KernelParams, f64),
+    water: Option<&'a crate::fe::water::Water>,
+    mesh: &'a crate::fe::mesh::Mesh,
+    x: &'a [Vec3],
+    v: &'a [Vec3],
+    dt: f64,
+}
+
 /// One chunk of the element pass: its first element and its slices of the element states,
 /// nodal forces, buoyancy, events and tension normals.
 type ChunkOut<'a> = ((((&'a mut [ElementState], &'a mut [[Vec3; 8]]), &'a mut [f64]), &'a mut [u8]), &'a mut [Vec3]);
@@ -1068,32 +1081,13 @@ struct ElementChunk<'a> {
 /// The kernel's functions are `#[inline(always)]` so that they are compiled into this one.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-fn chunk_pass_avx2<M: Material>(
-    mat: &M,
-    kernel: &(element::KernelParams, f64),
-    water: Option<&crate::fe::water::Water>,
-    mesh: &crate::fe::mesh::Mesh,
-    x: &[Vec3],
-    v: &[Vec3],
-    dt: f64,
-    chunk: ElementChunk,
-) -> PassSummary {
-    chunk_pass(mat, kernel, water, mesh, x, v, dt, chunk)
+fn chunk_pass_avx2<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> PassSummary {
+    chunk_pass(input, chunk)
 }
 
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn chunk_pass<M: Material>(
-    mat: &M,
-    &(kernel, zeta_inertia): &(element::KernelParams, f64),
-    water: Option<&crate::fe::water::Water>,
-    mesh: &crate::fe::mesh::Mesh,
-    x: &[Vec3],
-    v: &[Vec3],
-    dt: f64,
-    chunk: ElementChunk,
-) -> PassSummary {
+fn chunk_pass<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> PassSummary {
+    let PassInput { mat, kernel: (kernel, zeta_inertia), water, mesh, x, v, dt } = *input;
     let ((((els, fs), bs), evs), ns) = chunk.out;
     let mut sum = PassSummary::default();
     let each = els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut().zip(ns.iter_mut()));
@@ -1259,11 +1253,12 @@ mod tests {
                 for step in 0..40 {
                     let xs: Vec<Vec3> = x.iter().zip(&v).map(|(x, v)| std::array::from_fn(|d| x[d] + 2e-4 * step as f64 * v[d])).collect();
                     let chunk = ElementChunk { first: 0, out: ((((&mut states[..], &mut forces[..]), &mut buoyancy[..]), &mut events[..]), &mut normals[..]) };
+                    let input = PassInput { mat: &material, kernel, water: Some(&water), mesh: &mesh, x: &xs, v: &v, dt: 2e-4 };
                     let sum = if wide {
                         // SAFETY: `wide_vectors` found AVX2 and FMA above.
-                        unsafe { chunk_pass_avx2(&material, &kernel, Some(&water), &mesh, &xs, &v, 2e-4, chunk) }
+                        unsafe { chunk_pass_avx2(&input, chunk) }
                     } else {
-                        chunk_pass(&material, &kernel, Some(&water), &mesh, &xs, &v, 2e-4, chunk)
+                        chunk_pass(&input, chunk)
                     };
                     summaries.push(sum);
                 }
