@@ -52,6 +52,9 @@ pub struct Ice {
     pub poisson_ratio: f64,
     /// Hull-ice Coulomb friction coefficient, - (seed 002 Table 5).
     pub friction: f64,
+    /// Fracture energy G_f of the FE ice's discrete cracks, J/m^2 (`fe::cohesive`; 0: an
+    /// opened face carries no tension).
+    pub fracture_energy: f64,
 }
 
 impl Default for Ice {
@@ -64,6 +67,7 @@ impl Default for Ice {
             elastic_modulus: 1.474e9,
             poisson_ratio: 0.3,
             friction: 0.1,
+            fracture_energy: 0.0,
         }
     }
 }

@@ -72,6 +72,8 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("ice.density", ice.density, Ge(700.0), Le(1000.0), "kg/m^3"),
         ("ice.poisson_ratio", ice.poisson_ratio, Ge(0.0), Lt(0.5), ""),
         ("ice.friction", ice.friction, Ge(0.0), Le(1.0), ""),
+        // Sea ice: K_IC^2 / E' of a few to some 20 J/m^2 (fe::cohesive); kJ/m^2 is a unit slip.
+        ("ice.fracture_energy", ice.fracture_energy, Ge(0.0), Le(1000.0), "J/m^2"),
         ("ship.speed", ship.speed, Ge(0.0), Le(20.0), "m/s"),
         (
             "channel.width_ratio",

@@ -30,7 +30,7 @@ use crate::io::IoError;
 /// File name of the checkpoint in the output directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 /// Layout of the payload; raise it whenever a saved struct changes.
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
 const MAGIC: &[u8; 8] = b"SHPCKPT\0";
 const SHIPICE_VERSION: &str = env!("CARGO_PKG_VERSION");
 

@@ -1,5 +1,6 @@
 //! Explicit finite-element mode: a Lagrangian ice body of one-point 8-node bricks.
 pub mod checkpoint;
+pub mod cohesive;
 pub mod contact;
 pub mod element;
 pub mod energy;

@@ -31,7 +31,7 @@ impl Recorder {
         let mut columns: Vec<String> = [
             "time", "dt", "kinetic_energy", "internal_energy", "hourglass_energy", "eroded_energy",
             "contact_energy", "external_work", "energy_error", "eroded_elements", "cracked_elements",
-            "cracked_hourglass_energy", "opened_faces", "split_nodes",
+            "cracked_hourglass_energy", "opened_faces", "split_nodes", "fracture_energy",
         ]
         .map(String::from)
         .to_vec();
@@ -87,7 +87,7 @@ impl Recorder {
         let (count, energy) = cracked.fold((0.0, 0.0), |(n, w), e| (n + 1.0, w + e.hourglass_energy));
         self.rows.extend_from_slice(&[count, energy]);
         let sep = &sim.separation;
-        self.rows.extend_from_slice(&[sep.opened.len() as f64, sep.parents.len() as f64]);
+        self.rows.extend_from_slice(&[sep.opened.len() as f64, sep.parents.len() as f64, sep.fracture_energy()]);
         for r in &sim.reactions {
             self.rows.extend_from_slice(r);
         }

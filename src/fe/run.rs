@@ -142,6 +142,7 @@ fn build(loaded: &LoadedCase) -> Result<Simulation, RunError> {
     sim.watchdog = Watchdog { max_energy_error: case.fe.max_energy_error, min_dt_fraction: case.fe.min_time_step_fraction };
     sim.crack_in_rigid_contact = case.fe.material.crack_in_rigid_contact;
     sim.crack_between_layers = case.fe.material.crack_between_layers;
+    sim.crack_cohesion = scenario::crack_cohesion(case);
     Ok(sim)
 }
 
@@ -302,6 +303,7 @@ fn summary(
         "cracked_elements": sim.elements.iter().filter(|e| e.alive && e.mp.cracked()).count(),
         "opened_faces": sim.separation.opened.len(),
         "split_nodes": sim.separation.parents.len(),
+        "fracture_energy_J": sim.separation.fracture_energy(),
         "self_contact_nodes_final": sim.self_contact_nodes,
         "self_contact_rebuilds": sim.self_contact_rebuilds(),
         "vertex_list_rebuilds": sim.vertex_list_rebuilds(),

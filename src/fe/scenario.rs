@@ -24,6 +24,7 @@ use crate::fe::material::{Elastic, ElasticPlasticFailure, TensileResponse};
 use crate::fe::mesh::{block, block_on_lines, uniform_lines, voxel_cone, Mesh, MeshError, VoxelGrid};
 use crate::fe::hex8::Vec3;
 use crate::fe::rigid::RigidBody;
+use crate::fe::cohesive::CohesiveLaw;
 use crate::fe::self_contact::SelfContactParams;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
 use crate::fe::water::Water;
@@ -67,6 +68,13 @@ pub fn tensile_strength(case: &Case) -> f64 {
             case.ice.flexural_strength * (n - 1.0) / n
         }
     }
+}
+
+/// The cohesive law of discrete cracks (`fe::cohesive`): the flexural strength and
+/// `ice.fracture_energy`; none without discrete cracks or at zero fracture energy.
+pub fn crack_cohesion(case: &Case) -> Option<CohesiveLaw> {
+    let g = case.ice.fracture_energy;
+    (case.fe.material.tensile_failure == TensileFailure::Separate && g > 0.0).then_some(CohesiveLaw { strength: case.ice.flexural_strength, fracture_energy: g })
 }
 
 pub fn kernel(case: &Case) -> KernelParams {

@@ -34,6 +34,7 @@
 
 use std::collections::BTreeSet;
 
+use crate::fe::cohesive::{CohesiveCorner, CohesiveLaw};
 use crate::fe::contact::{pushing_depth, Revealed};
 use crate::fe::hex8::{self, Vec3};
 use crate::fe::mesh::{Face, HEX_FACES, NO_ELEMENT};
@@ -63,6 +64,8 @@ pub struct OpenedFace {
     pub corners: [[u8; 4]; 2],
     /// Revealed-penetration state of each corner's closure spring (None: open).
     pub closing: [Option<Revealed>; 4],
+    /// Cohesive state of each corner (`cohesive`).
+    pub cohesion: [CohesiveCorner; 4],
 }
 
 impl OpenedFace {
@@ -77,6 +80,7 @@ impl OpenedFace {
             elements: [a, b],
             corners: [local.map(|k| k as u8), in_b],
             closing: [None; 4],
+            cohesion: [CohesiveCorner::default(); 4],
         })
     }
 }
@@ -89,7 +93,8 @@ pub struct Closure {
     pub force: Vec3,
 }
 
-/// Closure springs of the split corners of the opened faces (module header), in face order.
+/// Closure springs of the split corners of the opened faces (module header), and with a
+/// cohesive `law` the corners' cohesive tractions (`cohesive`), in face order.
 #[allow(clippy::too_many_arguments)]
 pub fn closure_forces(
     sep: &mut Separation,
@@ -99,6 +104,7 @@ pub fn closure_forces(
     v: &[Vec3],
     mass: &[f64],
     p: &SelfContactParams,
+    law: Option<&CohesiveLaw>,
     dt: f64,
     dt_initial: f64,
 ) -> Vec<Closure> {
@@ -113,35 +119,53 @@ pub fn closure_forces(
         let (a, b) = (side(0), side(1));
         let pa = a.map(|n| x[n as usize]);
         let c = hex8::cross(hex8::sub(pa[2], pa[0]), hex8::sub(pa[3], pa[1]));
-        let normal = c.map(|q| q / hex8::dot(c, c).sqrt());
+        let c_len = hex8::dot(c, c).sqrt();
+        let normal = c.map(|q| q / c_len);
+        // A corner's share of the face: a quarter of |d1 x d2| / 2.
+        let corner_area = c_len / 8.0;
         for i in 0..4 {
             let (na, nb) = (a[i] as usize, b[i] as usize);
-            let d = hex8::sub(x[nb], x[na]);
-            let gap = hex8::dot(d, normal);
-            let along = hex8::sub(d, normal.map(|q| q * gap));
-            if na == nb || gap >= 0.0 || hex8::dot(along, along) > p.depth * p.depth {
+            if na == nb {
                 face.closing[i] = None;
                 continue;
             }
-            let v_rel = hex8::sub(v[nb], v[na]);
-            let approach = (-hex8::dot(v_rel, normal)).max(0.0) * dt;
-            let pushing = pushing_depth(&mut face.closing[i], -gap, approach, true, false);
+            let d = hex8::sub(x[nb], x[na]);
+            let gap = hex8::dot(d, normal);
+            let along = hex8::sub(d, normal.map(|q| q * gap));
             let m_star = mass[na] * mass[nb] / (mass[na] + mass[nb]);
-            let k = 0.25 * p.penalty_factor * m_star / (dt_initial * dt_initial);
-            let f_n = k * pushing;
-            let v_t = hex8::sub(v_rel, normal.map(|q| q * hex8::dot(v_rel, normal)));
-            let slip = hex8::dot(v_t, v_t).sqrt();
-            let f_t = if slip > 0.0 {
-                (p.friction * f_n).min(k * slip * dt) / slip
+            let mut force = [0.0; 3];
+            let mut acts = false;
+            if gap < 0.0 && hex8::dot(along, along) <= p.depth * p.depth {
+                let v_rel = hex8::sub(v[nb], v[na]);
+                let approach = (-hex8::dot(v_rel, normal)).max(0.0) * dt;
+                let pushing = pushing_depth(&mut face.closing[i], -gap, approach, true, false);
+                let k = 0.25 * p.penalty_factor * m_star / (dt_initial * dt_initial);
+                let f_n = k * pushing;
+                let v_t = hex8::sub(v_rel, normal.map(|q| q * hex8::dot(v_rel, normal)));
+                let slip = hex8::dot(v_t, v_t).sqrt();
+                let f_t = if slip > 0.0 { (p.friction * f_n).min(k * slip * dt) / slip } else { 0.0 };
+                force = hex8::add(normal.map(|q| q * f_n), v_t.map(|q| -q * f_t));
+                acts = true;
             } else {
-                0.0
-            };
-            let force = hex8::add(normal.map(|q| q * f_n), v_t.map(|q| -q * f_t));
-            out.push(Closure {
-                a: na as u32,
-                b: nb as u32,
-                force,
-            });
+                face.closing[i] = None;
+            }
+            if let Some(law) = law {
+                let corner = law.corner(corner_area, m_star, dt_initial);
+                let state = &mut face.cohesion[i];
+                if state.opening_max < corner.final_opening {
+                    // The effective opening (shear weight 1) and the traction along it.
+                    let opening = hex8::add(normal.map(|q| q * gap.max(0.0)), along);
+                    let delta = hex8::dot(opening, opening).sqrt();
+                    let t = corner.traction(delta, state);
+                    if t > 0.0 {
+                        force = hex8::sub(force, opening.map(|q| q * t / delta));
+                        acts = true;
+                    }
+                }
+            }
+            if acts {
+                out.push(Closure { a: na as u32, b: nb as u32, force });
+            }
         }
     }
     out
@@ -150,6 +174,11 @@ pub fn closure_forces(
 impl Separation {
     pub fn is_open(&self, a: u32, b: u32) -> bool {
         self.opened.contains(&(a.min(b), a.max(b)))
+    }
+
+    /// Energy the cohesive law has dissipated in the opened faces' corners, J.
+    pub fn fracture_energy(&self) -> f64 {
+        self.faces.iter().flat_map(|f| f.cohesion.iter()).map(|c| c.dissipated).sum()
     }
 }
 
@@ -321,7 +350,7 @@ mod tests {
         }
         let mass = vec![2.0; x.len()];
         let p = SelfContactParams { penalty_factor: 0.1, friction: 0.25, depth: 0.5, margin: 0.1 };
-        let forces = closure_forces(&mut sep, &hexes, |_| true, &x, &v, &mass, &p, dt, dt0);
+        let forces = closure_forces(&mut sep, &hexes, |_| true, &x, &v, &mass, &p, None, dt, dt0);
         assert_eq!(forces.len(), 4);
         let k = 0.25 * p.penalty_factor * 1.0 / (dt0 * dt0);
         for c in &forces {
@@ -331,7 +360,7 @@ mod tests {
         for n in 12..16 {
             x[n][0] += 2.0 * delta;
         }
-        assert!(closure_forces(&mut sep, &hexes, |_| true, &x, &v, &mass, &p, dt, dt0).is_empty());
+        assert!(closure_forces(&mut sep, &hexes, |_| true, &x, &v, &mass, &p, None, dt, dt0).is_empty());
     }
 
     #[test]

@@ -11,6 +11,7 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
+use crate::fe::cohesive::CohesiveLaw;
 use crate::fe::contact::{self, Clearance, ContactInput, Revealed, RigidContact};
 use crate::fe::element::{self, ElementState, Event};
 use crate::fe::energy::Energies;
@@ -156,6 +157,9 @@ pub struct Simulation {
     /// With discrete cracks: may the faces between a brick's layers (across zeta) open
     /// (`fe.material.crack_between_layers`)? If not, cracks run through the thickness only.
     pub crack_between_layers: bool,
+    /// With discrete cracks: the cohesive law of the opened faces' split corners
+    /// (`ice.fracture_energy`; None: an opened face carries no tension).
+    pub crack_cohesion: Option<CohesiveLaw>,
     /// Raw work accumulators: all external forces on the ice (contact included), contact
     /// forces on the ice, and the drivers of the rigid bodies.
     pub(crate) work_on_ice: f64,
@@ -271,6 +275,7 @@ impl Simulation {
             rigid_touched: vec![false; n_nodes],
             crack_in_rigid_contact: false,
             crack_between_layers: false,
+            crack_cohesion: None,
             work_on_ice: 0.0,
             work_contact_on_ice: 0.0,
             work_drivers: 0.0,
@@ -698,7 +703,7 @@ impl Simulation {
         }
         let elements = &self.elements;
         let alive = |e: u32| elements[e as usize].alive;
-        let closures = separation::closure_forces(&mut self.separation, hexes, alive, &self.x, &self.v, &self.mass, params, dt, self.penalty_dt);
+        let closures = separation::closure_forces(&mut self.separation, hexes, alive, &self.x, &self.v, &self.mass, params, self.crack_cohesion.as_ref(), dt, self.penalty_dt);
         for c in closures {
             for (n, f) in [(c.b as usize, c.force), (c.a as usize, c.force.map(|q| -q))] {
                 self.f_contact[n] = hex8::add(self.f_contact[n], f);
