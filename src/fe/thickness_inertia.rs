@@ -23,7 +23,9 @@
 //!     = e . (a0_j - a0_i),
 //! a0 = f / m the lumped acceleration (the prescribed value on supported components, P_n the
 //! projection on the node's free components); then a_n = a0_n - sum_e sign_e(n) s_e P_n e / m_n
-//! and the support reaction of a prescribed component gains sum_e sign_e(n) s_e e. The mass
+//! and the support reaction of a prescribed component gains sum_e sign_e(n) s_e e. The groups
+//! share no node, so each is solved and its nodes corrected in one go, in parallel tasks of
+//! whole groups (the only `unsafe` of the module: the tasks write disjoint nodes). The mass
 //! follows the edges' directions; the terms of its rate of change (quadratic in the stretch
 //! rates, zero for rigid motions) are left out.
 
@@ -47,6 +49,9 @@ pub struct ThicknessInertia {
     /// Per node, the edges at it and the node's sign in them (+1 for j, -1 for i), CSR.
     node_offsets: Vec<u32>,
     node_edges: Vec<(u32, f64)>,
+    /// Per group (same order, flat), its nodes in ascending order: no node is in two groups.
+    group_nodes: Vec<u32>,
+    group_node_ranges: Vec<std::ops::Range<usize>>,
     /// Inertial force of each edge in the last solve (for the kinetic-energy lag).
     force: Vec<f64>,
     /// Current unit vector of each edge (scratch of `solve`).
@@ -148,8 +153,17 @@ impl ThicknessInertia {
             }
             coupling_ranges.push(start..couplings.len());
         }
+        let (mut group_nodes, mut group_node_ranges) = (Vec::new(), Vec::new());
+        for g in &groups {
+            let start = group_nodes.len();
+            group_nodes.extend(edges[g.clone()].iter().flatten());
+            group_nodes[start..].sort_unstable();
+            let unique = start + partition_dedup(&mut group_nodes[start..]);
+            group_nodes.truncate(unique);
+            group_node_ranges.push(start..unique);
+        }
         let force = vec![0.0; edges.len()];
-        ThicknessInertia { edges, gamma, groups, couplings, coupling_ranges, node_offsets: count, node_edges, force, direction: Vec::new() }
+        ThicknessInertia { edges, gamma, groups, couplings, coupling_ranges, node_offsets: count, node_edges, group_nodes, group_node_ranges, force, direction: Vec::new() }
     }
 
     /// Solves M a = f for the accelerations, given the lumped ones `a` (f / m on free
@@ -158,38 +172,44 @@ impl ThicknessInertia {
     /// to `f_ext` (which holds the reactions as external forces).
     pub fn solve(&mut self, x: &[Vec3], mass: &[f64], free: impl Fn(usize, usize) -> bool + Sync, a: &mut [Vec3], reaction: &mut [Vec3], f_ext: &mut [Vec3]) {
         const GROUPS_PER_TASK: usize = 512;
-        let (edges, gamma, couplings, a_lumped) = (&self.edges, &self.gamma, &self.couplings, &*a);
+        let (edges, gamma, couplings) = (&self.edges, &self.gamma, &self.couplings);
         self.direction.resize(edges.len(), [0.0; 3]);
         self.force.resize(edges.len(), 0.0);
         // Tasks of whole groups; their edges are contiguous, so each task owns its slices.
         let (mut directions, mut forces): (&mut [Vec3], &mut [f64]) = (&mut self.direction, &mut self.force);
         let mut tasks = Vec::with_capacity(self.groups.len() / GROUPS_PER_TASK + 1);
-        for (groups, ranges) in self.groups.chunks(GROUPS_PER_TASK).zip(self.coupling_ranges.chunks(GROUPS_PER_TASK)) {
+        let chunks = self.groups.chunks(GROUPS_PER_TASK).zip(self.coupling_ranges.chunks(GROUPS_PER_TASK)).zip(self.group_node_ranges.chunks(GROUPS_PER_TASK));
+        for ((groups, ranges), nodes) in chunks {
             let len = groups[groups.len() - 1].end - groups[0].start;
             let (d, d_rest) = std::mem::take(&mut directions).split_at_mut(len);
             let (f, f_rest) = std::mem::take(&mut forces).split_at_mut(len);
             (directions, forces) = (d_rest, f_rest);
-            tasks.push((groups, ranges, d, f));
+            tasks.push((groups, ranges, nodes, d, f));
         }
-        tasks.into_par_iter().for_each(|(groups, ranges, d, f)| {
+        let (offsets, node_edges, group_nodes) = (&self.node_offsets, &self.node_edges, &self.group_nodes);
+        let out = NodeArrays { a: a.as_mut_ptr(), reaction: reaction.as_mut_ptr(), f_ext: f_ext.as_mut_ptr(), len: a.len().min(reaction.len()).min(f_ext.len()) };
+        tasks.into_par_iter().for_each(|(groups, ranges, nodes, d, f)| {
             let base = groups[0].start;
-            for (g, c) in groups.iter().zip(ranges) {
+            for ((g, c), nodes) in groups.iter().zip(ranges).zip(nodes) {
                 let local = g.start - base..g.end - base;
-                solve_group(g.clone(), edges, gamma, x, &couplings[c.clone()], a_lumped, &mut d[local.clone()], &mut f[local]);
-            }
-        });
-        let direction = &self.direction;
-        let (offsets, node_edges, force) = (&self.node_offsets, &self.node_edges, &self.force);
-        a.par_iter_mut().zip(reaction.par_iter_mut()).zip(f_ext.par_iter_mut()).enumerate().for_each(|(n, ((a, r), fe))| {
-            for &(k, sign) in &node_edges[offsets[n] as usize..offsets[n + 1] as usize] {
-                let e = direction[k as usize];
-                for d in 0..3 {
-                    let f = sign * force[k as usize] * e[d];
-                    if free(n, d) {
-                        a[d] -= f / mass[n];
-                    } else {
-                        r[d] += f;
-                        fe[d] += f;
+                // SAFETY (both blocks): the groups are the connected components of the edges
+                // over the nodes (`new`), so no node is in two groups, and each group is in one
+                // task: a task reads and writes only its own groups' nodes, one at a time.
+                solve_group(g.clone(), edges, gamma, x, &couplings[c.clone()], |n| unsafe { out.acceleration(n) }, &mut d[local.clone()], &mut f[local]);
+                for &n in &group_nodes[nodes.clone()] {
+                    let n = n as usize;
+                    let (a, r, fe) = unsafe { out.node(n) };
+                    for &(k, sign) in &node_edges[offsets[n] as usize..offsets[n + 1] as usize] {
+                        let (e, s) = (d[k as usize - base], f[k as usize - base]);
+                        for dim in 0..3 {
+                            let f = sign * s * e[dim];
+                            if free(n, dim) {
+                                a[dim] -= f / mass[n];
+                            } else {
+                                r[dim] += f;
+                                fe[dim] += f;
+                            }
+                        }
                     }
                 }
             }
@@ -224,6 +244,47 @@ impl ThicknessInertia {
     }
 }
 
+/// The per-node arrays `solve` corrects, shared by its tasks, each of which touches only the
+/// nodes of its own groups.
+struct NodeArrays {
+    a: *mut Vec3,
+    reaction: *mut Vec3,
+    f_ext: *mut Vec3,
+    len: usize,
+}
+
+// SAFETY: see `solve`: the tasks' node sets are disjoint.
+unsafe impl Sync for NodeArrays {}
+
+impl NodeArrays {
+    /// # Safety
+    /// No live mutable reference to node `n`'s entries may exist.
+    unsafe fn acceleration(&self, n: usize) -> Vec3 {
+        assert!(n < self.len);
+        unsafe { *self.a.add(n) }
+    }
+
+    /// # Safety
+    /// No other live reference to node `n`'s entries may exist.
+    #[allow(clippy::mut_from_ref)]
+    unsafe fn node(&self, n: usize) -> (&mut Vec3, &mut Vec3, &mut Vec3) {
+        assert!(n < self.len);
+        unsafe { (&mut *self.a.add(n), &mut *self.reaction.add(n), &mut *self.f_ext.add(n)) }
+    }
+}
+
+/// Moves the distinct values of the sorted slice to its front; returns their count.
+fn partition_dedup(sorted: &mut [u32]) -> usize {
+    let mut count = 0;
+    for i in 0..sorted.len() {
+        if i == 0 || sorted[i] != sorted[count - 1] {
+            sorted[count] = sorted[i];
+            count += 1;
+        }
+    }
+    count
+}
+
 /// e . (v_j - v_i) for the edge i -> j.
 fn stretch_rate(x: &[Vec3], v: &[Vec3], i: u32, j: u32) -> f64 {
     let e = unit(hex8::sub(x[j as usize], x[i as usize]));
@@ -245,7 +306,7 @@ fn solve_group(
     gamma: &[f64],
     x: &[Vec3],
     couplings: &[Coupling],
-    a: &[Vec3],
+    a: impl Fn(usize) -> Vec3,
     direction: &mut [Vec3],
     force: &mut [f64],
 ) {
@@ -262,7 +323,7 @@ fn solve_group(
     for (p, k) in group.clone().enumerate() {
         let [i, j] = edges[k];
         direction[p] = unit(hex8::sub(x[j as usize], x[i as usize]));
-        rhs[p] = hex8::dot(direction[p], hex8::sub(a[j as usize], a[i as usize]));
+        rhs[p] = hex8::dot(direction[p], hex8::sub(a(j as usize), a(i as usize)));
         m[p * n + p] = 1.0 / gamma[k];
     }
     for c in couplings {
