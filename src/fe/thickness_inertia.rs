@@ -402,22 +402,7 @@ mod tests {
         let mut reaction = vec![[0.0; 3]; n];
         reaction[0][2] = -f[0][2];
         ti.solve(&x, &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]);
-        // Dense M a, compared with f (+ the reaction on the supported component).
-        let mut ma: Vec<Vec3> = (0..n).map(|k| a[k].map(|c| c * mass[k])).collect();
-        for (&[i, j], g) in ti.edges.iter().zip(&ti.gamma) {
-            let e = unit(hex8::sub(x[j as usize], x[i as usize]));
-            let stretch = hex8::dot(e, hex8::sub(a[j as usize], a[i as usize]));
-            for d in 0..3 {
-                ma[j as usize][d] += g * stretch * e[d];
-                ma[i as usize][d] -= g * stretch * e[d];
-            }
-        }
-        for k in 0..n {
-            for d in 0..3 {
-                let target = f[k][d] + reaction[k][d];
-                assert!((ma[k][d] - target).abs() < 1e-12 * (1.0 + target.abs()), "node {k} {d}: {} vs {target}", ma[k][d]);
-            }
-        }
+        assert_full_system(&ti, &x, &mass, &a, &f, &reaction);
         assert_eq!(a[0][2], 0.0);
         // A translation field: lumped accelerations equal, no stretch, nothing changes.
         let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
@@ -427,6 +412,58 @@ mod tests {
         for (u, w) in a.iter().zip(&before) {
             assert!((0..3).all(|d| (u[d] - w[d]).abs() < 1e-15));
         }
+    }
+
+    /// Dense M a, compared with f (+ the reaction on supported components), at every node.
+    fn assert_full_system(ti: &ThicknessInertia, x: &[Vec3], mass: &[f64], a: &[Vec3], f: &[Vec3], reaction: &[Vec3]) {
+        let mut ma: Vec<Vec3> = (0..a.len()).map(|k| a[k].map(|c| c * mass[k])).collect();
+        for (&[i, j], g) in ti.edges.iter().zip(&ti.gamma) {
+            let e = unit(hex8::sub(x[j as usize], x[i as usize]));
+            let stretch = hex8::dot(e, hex8::sub(a[j as usize], a[i as usize]));
+            for d in 0..3 {
+                ma[j as usize][d] += g * stretch * e[d];
+                ma[i as usize][d] -= g * stretch * e[d];
+            }
+        }
+        for k in 0..a.len() {
+            for d in 0..3 {
+                let target = f[k][d] + reaction[k][d];
+                assert!((ma[k][d] - target).abs() < 1e-12 * (1.0 + target.abs()), "node {k} {d}: {} vs {target}", ma[k][d]);
+            }
+        }
+    }
+
+    /// A sheet of 31 x 31 node columns (961 groups, two tasks of `solve`) with distorted
+    /// nodes and a supported edge, solved on 3 threads: M a = f at every node, and the bits of
+    /// the 1-thread solve.
+    #[test]
+    fn a_sheet_of_many_groups_satisfies_the_mass_system_on_several_threads() {
+        let mesh = crate::fe::mesh::block([0.0; 3], [30.0, 30.0, 1.0], [30, 30, 2]).unwrap();
+        let n = mesh.n_nodes();
+        let x: Vec<Vec3> = mesh.coords.iter().enumerate().map(|(k, p)| hex8::add(*p, [0.02 * (k as f64).sin(), 0.03 * (3.0 * k as f64).cos(), 0.01 * (5.0 * k as f64).sin()])).collect();
+        let element_mass: Vec<f64> = (0..mesh.hexes.len()).map(|e| 450.0 + (e % 7) as f64).collect();
+        let mut mass = vec![0.0; n];
+        for (h, m) in mesh.hexes.iter().zip(&element_mass) {
+            h.iter().for_each(|&k| mass[k as usize] += m / 8.0);
+        }
+        let supported: Vec<bool> = mesh.coords.iter().map(|p| p[0] < 1e-9).collect();
+        let free = |node: usize, d: usize| !(supported[node] && d != 1);
+        let f: Vec<Vec3> = (0..n).map(|k| [(k as f64).sin(), (2.0 * k as f64).cos(), 0.3 * (k % 11) as f64 - 1.0]).collect();
+        let solve_on = |threads: usize| {
+            let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &vec![true; mesh.hexes.len()], &mass, free);
+            let mut a: Vec<Vec3> = (0..n).map(|k| std::array::from_fn(|d| if free(k, d) { f[k][d] / mass[k] } else { 0.0 })).collect();
+            let mut reaction: Vec<Vec3> = (0..n).map(|k| std::array::from_fn(|d| if free(k, d) { 0.0 } else { -f[k][d] })).collect();
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| ti.solve(&x, &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]));
+            (ti, a, reaction)
+        };
+        let (ti, a, reaction) = solve_on(3);
+        assert_eq!(ti.groups.len(), 961);
+        assert_full_system(&ti, &x, &mass, &a, &f, &reaction);
+        let (_, a1, r1) = solve_on(1);
+        let bits = |v: &[Vec3]| v.iter().flat_map(|u| u.map(f64::to_bits)).collect::<Vec<u64>>();
+        assert_eq!(bits(&a), bits(&a1));
+        assert_eq!(bits(&reaction), bits(&r1));
     }
 
     /// A rigid rotation stretches no edge: no added kinetic energy.
