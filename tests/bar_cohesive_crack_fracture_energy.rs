@@ -1,8 +1,8 @@
 //! A bar pulled apart through a discrete crack with a cohesive law (`fe::cohesive`,
 //! `ice.fracture_energy`): breaking it costs the fracture energy of its section.
 //!
-//! Set-up: two cubic bricks in a row (scaled units a = 1, E = 1e4, nu = 0, rho = 1, tensile
-//! strength sigma_f = 1.5, yield far above), physical hourglass form, self-contact on (it runs
+//! Set-up: two cubic bricks in a row (scaled units a = 1, rho = 1, the cantilever tests' ice:
+//! E = 1e4, nu = 0, tensile strength sigma_f = 1.5, yield far above), physical hourglass form, self-contact on (it runs
 //! the crack faces' corner springs), the end faces x = 0 and x = 2 pulled apart at 2e-3 each,
 //! ramped in over 0.2 s, for 8 s. The stress is uniform, so the only face with a brick across
 //! along the tension, x = 1, opens when sigma_xx reaches sigma_f, and its four nodes split.
@@ -18,16 +18,20 @@
 //!   (below 1e-3 sigma_f A, their rigid motion at constant speed);
 //! - without fracture energy the same crack takes no work (contact energy below 1e-3 G_f A).
 
+// The cantilever tests' ice (E = 1e4, nu = 0, sigma_f = 1.5, yield out of reach).
+#[path = "common/cantilever.rs"]
+#[allow(dead_code)]
+mod cantilever;
+
+use cantilever::SIGMA_F;
 use shipice::fe::cohesive::CohesiveLaw;
 use shipice::fe::element::{HourglassForm, KernelParams};
-use shipice::fe::material::{ElasticPlasticFailure, TensileResponse};
+use shipice::fe::material::TensileResponse;
 use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, VelocityBc};
 use shipice::fe::self_contact::SelfContactParams;
 use shipice::fe::solver::Simulation;
 
-const E: f64 = 1.0e4;
-const SIGMA_F: f64 = 1.5;
 const G_F: f64 = 0.01;
 const SPEED: f64 = 2e-3;
 
@@ -43,16 +47,7 @@ fn pull(fracture_energy: f64) -> Outcome {
     let mesh = mesh::block([0.0; 3], [2.0, 1.0, 1.0], [2, 1, 1]).unwrap();
     let left = mesh.nodes_where(|p| p[0] < 1e-9);
     let right = mesh.nodes_where(|p| p[0] > 2.0 - 1e-9);
-    let ice = ElasticPlasticFailure {
-        bulk: E / 3.0,
-        shear: E / 2.0,
-        yield_stress: 1e3 * SIGMA_F,
-        hardening: 0.0,
-        failure_strain: 10.0,
-        cutoff_pressure: -1e12,
-        tensile_strength: SIGMA_F,
-        tensile_response: TensileResponse::Separate,
-    };
+    let ice = cantilever::ice(TensileResponse::Separate);
     let kernel = KernelParams { hourglass: HourglassForm::Physical, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true };
     let mut model = Model::new(mesh, MaterialModel::ElasticPlasticFailure(ice), 1.0, kernel);
     let end = |name: &str, nodes: Vec<u32>, v: f64| VelocityBc { name: name.into(), nodes, components: [true, false, false], velocity: [v, 0.0, 0.0], ramp_time: 0.2 };

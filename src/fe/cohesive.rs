@@ -32,6 +32,8 @@
 //! G_f A_c peaks at most at sqrt(2 G_f A_c k0); T_p is the smaller of the two. What is kept
 //! exact is the energy, not the shape of the curve.
 
+use crate::fe::hex8::{self, Vec3};
+
 /// Fraction of m* / dt0^2 taken as the rising stiffness (module header).
 pub const RISE_STIFFNESS: f64 = 0.25;
 
@@ -99,6 +101,20 @@ impl CornerLaw {
         let t = self.envelope(d_max);
         let area = 0.5 * self.peak * self.peak_opening + 0.5 * (self.peak + t) * (d_max - self.peak_opening);
         area - 0.5 * t * d_max
+    }
+
+    /// The force on the second copy of the corner (its negative on the first), for the
+    /// copies' separation `gap` along the face's unit `normal` and `along` in its plane,
+    /// updating the corner's state; None where it carries nothing (broken, or closed).
+    pub fn force(&self, normal: Vec3, gap: f64, along: Vec3, state: &mut CohesiveCorner) -> Option<Vec3> {
+        if state.opening_max >= self.final_opening {
+            return None;
+        }
+        // The effective opening (shear weight 1) and the traction along it.
+        let opening = hex8::add(normal.map(|q| q * gap.max(0.0)), along);
+        let delta = hex8::dot(opening, opening).sqrt();
+        let t = self.traction(delta, state);
+        (t > 0.0).then(|| opening.map(|q| -q * t / delta))
     }
 
     /// The traction at effective opening `d` (N, pulling the copies together), updating the

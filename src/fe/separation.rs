@@ -150,17 +150,9 @@ pub fn closure_forces(
                 face.closing[i] = None;
             }
             if let Some(law) = law {
-                let corner = law.corner(corner_area, m_star, dt_initial);
-                let state = &mut face.cohesion[i];
-                if state.opening_max < corner.final_opening {
-                    // The effective opening (shear weight 1) and the traction along it.
-                    let opening = hex8::add(normal.map(|q| q * gap.max(0.0)), along);
-                    let delta = hex8::dot(opening, opening).sqrt();
-                    let t = corner.traction(delta, state);
-                    if t > 0.0 {
-                        force = hex8::sub(force, opening.map(|q| q * t / delta));
-                        acts = true;
-                    }
+                if let Some(pull) = law.corner(corner_area, m_star, dt_initial).force(normal, gap, along, &mut face.cohesion[i]) {
+                    force = hex8::add(force, pull);
+                    acts = true;
                 }
             }
             if acts {

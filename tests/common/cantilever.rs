@@ -26,14 +26,10 @@ pub fn critical_load() -> f64 {
     SIGMA_F * B * H * H / (6.0 * (L - 0.5 * A))
 }
 
-pub fn model(load: f64, tensile_response: TensileResponse) -> Model {
-    let n = [10 * N_DEPTH, N_DEPTH, N_DEPTH];
-    let mesh = mesh::block([0.0; 3], [L, B, H], n).unwrap();
-    let root = mesh.nodes_where(|p| p[0] < 1e-9);
-    let tip = mesh.nodes_where(|p| (p[0] - L).abs() < 1e-9);
-    let per_node = load / tip.len() as f64;
-    let omega1 = 1.875f64.powi(2) * (E * B * H.powi(3) / 12.0 / (B * H * L.powi(4))).sqrt();
-    let ice = ElasticPlasticFailure {
+/// The ice: E = 1e4, nu = 0 (K = E/3, G = E/2), tensile strength sigma_f with `tensile_response`,
+/// yield, failure strain and cut-off out of reach.
+pub fn ice(tensile_response: TensileResponse) -> ElasticPlasticFailure {
+    ElasticPlasticFailure {
         bulk: E / 3.0,
         shear: E / 2.0,
         yield_stress: 1e3 * SIGMA_F,
@@ -42,10 +38,19 @@ pub fn model(load: f64, tensile_response: TensileResponse) -> Model {
         cutoff_pressure: -1e12,
         tensile_strength: SIGMA_F,
         tensile_response,
-    };
+    }
+}
+
+pub fn model(load: f64, tensile_response: TensileResponse) -> Model {
+    let n = [10 * N_DEPTH, N_DEPTH, N_DEPTH];
+    let mesh = mesh::block([0.0; 3], [L, B, H], n).unwrap();
+    let root = mesh.nodes_where(|p| p[0] < 1e-9);
+    let tip = mesh.nodes_where(|p| (p[0] - L).abs() < 1e-9);
+    let per_node = load / tip.len() as f64;
+    let omega1 = 1.875f64.powi(2) * (E * B * H.powi(3) / 12.0 / (B * H * L.powi(4))).sqrt();
     Model {
         mesh,
-        material: MaterialModel::ElasticPlasticFailure(ice),
+        material: MaterialModel::ElasticPlasticFailure(ice(tensile_response)),
         density: 1.0,
         kernel: KernelParams { hourglass: HourglassForm::Physical, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
         time_step_scale: 0.9,
