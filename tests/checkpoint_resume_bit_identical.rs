@@ -122,8 +122,8 @@ fn same_datasets(a: &Path, b: &Path) {
 }
 
 /// Runs without and with checkpoints, resumes the second from its last checkpoint (results
-/// deleted first) and compares.
-fn resume_reproduces_the_run(name: &str, case_args: &[&str], every: &str) {
+/// deleted first) and compares; returns the resumed run's summary.
+fn resume_reproduces_the_run(name: &str, case_args: &[&str], every: &str) -> serde_json::Value {
     let dir = scratch(name);
     let (plain, ckpt) = (dir.join("plain"), dir.join("ckpt"));
     let run = |out: &Path, extra: &[&str]| {
@@ -153,6 +153,7 @@ fn resume_reproduces_the_run(name: &str, case_args: &[&str], every: &str) {
         assert_eq!(a[k], b[k], "{name}: summary {k}");
     }
     same_datasets(&plain, &ckpt);
+    b
 }
 
 #[test]
@@ -167,6 +168,17 @@ fn resume_of_the_plate_case_reproduces_results_h5() {
 fn resume_of_the_plate_case_with_discrete_cracks_reproduces_results_h5() {
     let args = [PLATE, "--set", "run.end_time=0.1", "--set", "fe.material.tensile_failure=separate"];
     resume_reproduces_the_run("plate_separate", &args, "0.06");
+}
+
+/// The same with a fracture energy (`fe::cohesive`): the opened faces' cohesive states (largest
+/// opening, dissipated energy) go through the checkpoint too (343 faces, 128 J dissipated by
+/// 0.1 s).
+#[test]
+fn resume_of_the_plate_case_with_cohesive_cracks_reproduces_results_h5() {
+    let args = [PLATE, "--set", "run.end_time=0.1", "--set", "fe.material.tensile_failure=separate", "--set", "ice.fracture_energy=10"];
+    let resumed = resume_reproduces_the_run("plate_cohesive", &args, "0.06");
+    let dissipated = resumed["fracture_energy_J"].as_f64().unwrap();
+    assert!(dissipated > 0.0, "no fracture energy dissipated: {dissipated}");
 }
 
 #[test]
