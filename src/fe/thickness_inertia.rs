@@ -155,12 +155,11 @@ impl ThicknessInertia {
         }
         let (mut group_nodes, mut group_node_ranges) = (Vec::new(), Vec::new());
         for g in &groups {
-            let start = group_nodes.len();
-            group_nodes.extend(edges[g.clone()].iter().flatten());
-            group_nodes[start..].sort_unstable();
-            let unique = start + partition_dedup(&mut group_nodes[start..]);
-            group_nodes.truncate(unique);
-            group_node_ranges.push(start..unique);
+            let mut nodes: Vec<u32> = edges[g.clone()].iter().flatten().copied().collect();
+            nodes.sort_unstable();
+            nodes.dedup();
+            group_node_ranges.push(group_nodes.len()..group_nodes.len() + nodes.len());
+            group_nodes.extend(nodes);
         }
         let force = vec![0.0; edges.len()];
         ThicknessInertia { edges, gamma, groups, couplings, coupling_ranges, node_offsets: count, node_edges, group_nodes, group_node_ranges, force, direction: Vec::new() }
@@ -271,18 +270,6 @@ impl NodeArrays {
         assert!(n < self.len);
         unsafe { (&mut *self.a.add(n), &mut *self.reaction.add(n), &mut *self.f_ext.add(n)) }
     }
-}
-
-/// Moves the distinct values of the sorted slice to its front; returns their count.
-fn partition_dedup(sorted: &mut [u32]) -> usize {
-    let mut count = 0;
-    for i in 0..sorted.len() {
-        if i == 0 || sorted[i] != sorted[count - 1] {
-            sorted[count] = sorted[i];
-            count += 1;
-        }
-    }
-    count
 }
 
 /// e . (v_j - v_i) for the edge i -> j.
