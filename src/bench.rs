@@ -1,9 +1,10 @@
 //! Throughput harnesses.
 //!
 //! `shipice bench fe` and benches/fe_step.rs: an elastic-plastic ice block (seed 002 Table 3
-//! material, viscous FB hourglass 0.1, bulk viscosity 1.5/0.06) with its bottom fixed and its
-//! top driven down at 10 m/s, so that elements yield during the timed steps. The figure is
-//! element-cycles per second = elements * steps / wall time.
+//! material, bulk viscosity 1.5/0.06, the physical hourglass form of the Uikku cases or the
+//! viscous FB form at 0.1) with its bottom fixed and its top driven down at 10 m/s, so that
+//! elements yield during the timed steps. The figure is element-cycles per second =
+//! elements * steps / wall time.
 //!
 //! `shipice bench reduced` and benches/reduced_step.rs: Tor Viking II self-propelled through
 //! level ice in the reduced mode with all six DOFs free (`REDUCED_CASE`). The figure is the
@@ -12,7 +13,7 @@
 
 use std::time::Instant;
 
-use crate::fe::element::KernelParams;
+use crate::fe::element::{HourglassForm, KernelParams};
 use crate::fe::material::ElasticPlasticFailure;
 use crate::fe::mesh::{block, MeshError};
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
@@ -32,7 +33,7 @@ pub struct FeBenchResult {
 }
 
 /// The benchmark block with about `elements` bricks (a cube of n^3, n = round(cbrt)).
-pub fn block_model(elements: usize) -> Result<Model, MeshError> {
+pub fn block_model(elements: usize, hourglass: HourglassForm) -> Result<Model, MeshError> {
     let n = ((elements as f64).cbrt().round() as usize).max(1);
     let h = 0.1;
     let side = h * n as f64;
@@ -41,7 +42,7 @@ pub fn block_model(elements: usize) -> Result<Model, MeshError> {
     let top = mesh.nodes_where(|p| p[2] > side - 1e-9);
     mesh.node_sets.insert("bottom".into(), bottom.clone());
     mesh.node_sets.insert("top".into(), top.clone());
-    let kernel = KernelParams::default();
+    let kernel = KernelParams { hourglass, ..KernelParams::default() };
     let top_bc = VelocityBc { name: "top".into(), nodes: top, components: [false, false, true], velocity: [0.0, 0.0, -10.0], ramp_time: 0.0 };
     Ok(Model {
         gravity: [0.0, 0.0, -9.81],
@@ -50,9 +51,15 @@ pub fn block_model(elements: usize) -> Result<Model, MeshError> {
     })
 }
 
-/// Times `steps` steps (after 5 warm-up steps) on `threads` threads (0 = all cores).
-pub fn run_fe(elements: usize, steps: u64, threads: usize) -> Result<FeBenchResult, String> {
-    let model = block_model(elements).map_err(|e| e.to_string())?;
+/// Times `steps` steps (after 5 warm-up steps) on `threads` threads (0 = all cores), with the
+/// hourglass form `physical` or `viscous`.
+pub fn run_fe(elements: usize, steps: u64, threads: usize, hourglass: &str) -> Result<FeBenchResult, String> {
+    let hourglass = match hourglass {
+        "physical" => HourglassForm::Physical,
+        "viscous" => HourglassForm::Viscous,
+        other => return Err(format!("--hourglass {other}: expected physical or viscous")),
+    };
+    let model = block_model(elements, hourglass).map_err(|e| e.to_string())?;
     let mut sim = Simulation::new(model, threads).map_err(|e| e.to_string())?;
     for _ in 0..5 {
         sim.step().map_err(|e| e.to_string())?;

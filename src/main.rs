@@ -83,6 +83,10 @@ enum BenchWhat {
         /// Threads (0 = all cores).
         #[arg(long, default_value_t = 0)]
         threads: usize,
+        /// Hourglass form of the block: physical (the Uikku cases' form, the four-lane kernel)
+        /// or viscous.
+        #[arg(long, default_value = "physical")]
+        hourglass: String,
         #[arg(long)]
         json: bool,
     },
@@ -133,8 +137,8 @@ fn main() -> ExitCode {
                 Err(e) => fail(&e),
             }
         }
-        Command::Bench { what: BenchWhat::Fe { elements, steps, threads, json } } => {
-            match shipice::bench::run_fe(elements, steps, threads) {
+        Command::Bench { what: BenchWhat::Fe { elements, steps, threads, hourglass, json } } => {
+            match shipice::bench::run_fe(elements, steps, threads, &hourglass) {
                 Ok(r) if json => {
                     println!("{}", serde_json::to_string(&r).unwrap_or_default());
                     ExitCode::SUCCESS

@@ -5,6 +5,7 @@
 //! solver sums them at the nodes in a fixed order.
 
 use crate::fe::hex8::{self, Vec3};
+use crate::fe::lanes::{array, Real};
 use crate::fe::material::{contract, eigenvector, largest_eigenvalue, largest_eigenvalue_bound, principal_tension, Material, MaterialPoint, Sym, TensileOutcome};
 
 impl Default for KernelParams {
@@ -124,58 +125,21 @@ pub fn step<M: Material>(
         return (0.0, Event::Inverted(vol));
     }
     let inv_v = 1.0 / vol;
-    // Velocity gradient L = (1/V) sum_I v_I (x) dV/dx_I.
-    let mut l = [[0.0; 3]; 3];
-    for k in 0..8 {
-        for i in 0..3 {
-            for j in 0..3 {
-                l[i][j] += v[k][i] * grad[k][j];
-            }
-        }
-    }
-    l.iter_mut().for_each(|r| r.iter_mut().for_each(|a| *a *= inv_v));
-    let d: Sym = [l[0][0], l[1][1], l[2][2], 0.5 * (l[0][1] + l[1][0]), 0.5 * (l[1][2] + l[2][1]), 0.5 * (l[2][0] + l[0][2])];
-    // Spin increments (W dt), W = (L - L^T)/2: w = [W_yz, W_zx, W_xy].
-    let wx = 0.5 * (l[2][1] - l[1][2]) * dt;
-    let wy = 0.5 * (l[0][2] - l[2][0]) * dt;
-    let wz = 0.5 * (l[1][0] - l[0][1]) * dt;
-    let de: Sym = d.map(|a| a * dt);
+    let Deformation { l, d, spin, de } = deformation(v, &grad, inv_v, dt);
 
     // Jaumann rotation of the deviator: s += (W s - s W) dt.
-    let s_old = jaumann_rotate(&st.mp.deviator, wx, wy, wz);
+    let s_old = jaumann_rotate(&st.mp.deviator, spin);
     let p_old = st.mp.pressure;
     st.mp.deviator = s_old;
-    st.mp.rotate_crack([wx, wy, wz]);
+    st.mp.rotate_crack(spin);
     let failed_now = mat.update(&mut st.mp, &de, vol / st.volume0);
 
-    // Bulk viscosity (compression only) and the element time step, both with the
-    // characteristic length L_e = V / A_max, so that the damping the step allows for is the
-    // damping applied (a flat brick would otherwise be over-damped by V^(1/3) / L_e).
     let rho = st.mass * inv_v;
     let c = (mat.wave_modulus(&st.mp) / rho).sqrt();
-    let tr_d = d[0] + d[1] + d[2];
-    let length = vol / hex8::max_face_area(x);
-    let (q, q_speed) = if tr_d < 0.0 {
-        let q_speed = p.q_linear * c + p.q_quadratic * p.q_quadratic * length * (-tr_d);
-        (rho * length * q_speed * (-tr_d), q_speed)
-    } else {
-        (0.0, 0.0)
-    };
     let jac = hex8::centre_jacobian(x);
-    // The bulk viscosity damps the normal strains' modes; the shear's carry no volume change
-    // and are not damped by it (`free_brick_speed`).
-    let (c_normal, c_shear) = free_brick_speed(mat.step_lame(&st.mp), rho, hex8::edge_lengths(&jac), zeta_inertia);
-    let dt_element = (length / (q_speed + (q_speed * q_speed + c_normal * c_normal).sqrt())).min(length / c_shear);
-
-    // Stress power: trapezoid over the step of the deviator and pressure, plus viscosity.
-    let s = st.mp.deviator;
-    let s_mid: Sym = std::array::from_fn(|i| 0.5 * (s[i] + s_old[i]));
-    let p_mid = 0.5 * (st.mp.pressure + p_old);
-    let avg_vol = 0.5 * (vol + st.volume);
-    // Stress power over the step with the trapezoid of the old and new states (deviator,
-    // pressure and bulk viscosity), as the nodes see the forces of both ends of the step.
-    let q_mid = 0.5 * (q + st.viscous_pressure);
-    st.internal_energy += avg_vol * (contract(&s_mid, &de) - (p_mid + q_mid) * (de[0] + de[1] + de[2]));
+    let (q, dt_element) = viscosity_and_step(p, mat.step_lame(&st.mp), zeta_inertia, x, &jac, vol, rho, c, &d);
+    let power = StressPower { s_old, p_old, q_old: st.viscous_pressure, vol_old: st.volume };
+    st.internal_energy += power.work(&st.mp.deviator, st.mp.pressure, q, vol, &de);
     st.volume = vol;
     st.viscous_pressure = q;
     if failed_now && p.erode_failed {
@@ -190,22 +154,8 @@ pub fn step<M: Material>(
     // M = sum_a R_a (x) h_a / V.
     let hourglass_energy = st.hourglass_energy;
     let shapes = ModeShapes::new(x, v, &l);
-    let (resultants, fibre_tension) = hourglass(mat, p, &shapes, &jac, vol, rho, c, dt, [wx, wy, wz], st);
-    let ptot = st.mp.pressure + q;
-    let mut a = [[s[0] - ptot, s[3], s[5]], [s[3], s[1] - ptot, s[4]], [s[5], s[4], s[2] - ptot]];
-    for (r, h) in resultants.iter().zip(&shapes.h) {
-        let r = r.map(|c| c * inv_v);
-        for i in 0..3 {
-            for j in 0..3 {
-                a[i][j] -= r[i] * h[j];
-            }
-        }
-    }
-    let spread = hex8::gamma_spread(&resultants);
-    for k in 0..8 {
-        let g = grad[k];
-        force[k] = std::array::from_fn(|i| -(a[i][0] * g[0] + a[i][1] * g[1] + a[i][2] * g[2]) - spread[k][i]);
-    }
+    let (resultants, fibre_tension) = hourglass(mat, p, &shapes, &jac, vol, rho, c, dt, spin, st);
+    *force = nodal_forces(&st.mp.deviator, st.mp.pressure + q, &resultants, &shapes.h, &grad, inv_v);
     if st.mp.failed || st.mp.cracked() || !mat.tensile_strength().is_finite() {
         return (dt_element, if failed_now { Event::Failed } else { Event::None });
     }
@@ -234,6 +184,113 @@ pub fn step<M: Material>(
         return (f64::INFINITY, Event::Failed);
     }
     (dt_element, Event::Failed)
+}
+
+/// The velocity gradient L = (1/V) sum_I v_I (x) dV/dx_I, the rate of deformation D = sym L,
+/// the spin increments W dt = [W_yz, W_zx, W_xy] dt of W = (L - L^T)/2 and the strain increment
+/// D dt.
+pub(crate) struct Deformation<T> {
+    pub l: [[T; 3]; 3],
+    pub d: [T; 6],
+    pub spin: [T; 3],
+    pub de: [T; 6],
+}
+
+#[inline(always)]
+pub(crate) fn deformation<T: Real>(v: &[[T; 3]; 8], grad: &[[T; 3]; 8], inv_v: T, dt: T) -> Deformation<T> {
+    let mut l = [[T::splat(0.0); 3]; 3];
+    for k in 0..8 {
+        for i in 0..3 {
+            for j in 0..3 {
+                l[i][j] = l[i][j] + v[k][i] * grad[k][j];
+            }
+        }
+    }
+    let l: [[T; 3]; 3] = array(|i| hex8::scale(l[i], inv_v));
+    let half = T::splat(0.5);
+    let d = [l[0][0], l[1][1], l[2][2], half * (l[0][1] + l[1][0]), half * (l[1][2] + l[2][1]), half * (l[2][0] + l[0][2])];
+    let spin = [half * (l[2][1] - l[1][2]) * dt, half * (l[0][2] - l[2][0]) * dt, half * (l[1][0] - l[0][1]) * dt];
+    Deformation { l, d, spin, de: array(|i| d[i] * dt) }
+}
+
+/// Bulk viscosity (compression only) and the element time step, both with the characteristic
+/// length L_e = V / A_max, so that the damping the step allows for is the damping applied (a
+/// flat brick would otherwise be over-damped by V^(1/3) / L_e):
+///   q = rho L_e Q_s (-tr D),  Q_s = Q2 c + Q1^2 L_e (-tr D)  for tr D < 0,
+///   dt_e = min(L_e / (Q_s + sqrt(Q_s^2 + c_n^2)), L_e / c_s)
+/// with the free brick's speeds c_n of its normal strains and c_s of its shear
+/// (`free_brick_speed`: the bulk viscosity damps the first only). Returns (q, dt_e).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn viscosity_and_step<T: Real>(
+    p: &KernelParams,
+    lame: (f64, f64),
+    zeta_inertia: f64,
+    x: &[[T; 3]; 8],
+    jac: &[[T; 3]; 3],
+    vol: T,
+    rho: T,
+    c: T,
+    d: &[T; 6],
+) -> (T, T) {
+    let zero = T::splat(0.0);
+    let tr_d = d[0] + d[1] + d[2];
+    let length = vol / hex8::max_face_area(x);
+    let q_speed = T::splat(p.q_linear) * c + T::splat(p.q_quadratic) * T::splat(p.q_quadratic) * length * (-tr_d);
+    let q = rho * length * q_speed * (-tr_d);
+    let (q, q_speed) = (T::select_lt(tr_d, zero, q, zero), T::select_lt(tr_d, zero, q_speed, zero));
+    let (c_normal, c_shear) = free_brick_speed(lame, rho, hex8::edge_lengths(jac), zeta_inertia);
+    let dt_element = (length / (q_speed + (q_speed * q_speed + c_normal * c_normal).sqrt())).min(length / c_shear);
+    (q, dt_element)
+}
+
+/// The state at the start of the step that the stress power needs.
+pub(crate) struct StressPower<T> {
+    pub s_old: [T; 6],
+    pub p_old: T,
+    pub q_old: T,
+    pub vol_old: T,
+}
+
+impl<T: Real> StressPower<T> {
+    /// Stress power over the step with the trapezoid of the old and new states (deviator,
+    /// pressure and bulk viscosity), as the nodes see the forces of both ends of the step:
+    /// V_mid (s_mid : D dt - (p_mid + q_mid) tr(D dt)).
+    #[inline(always)]
+    pub fn work(&self, s: &[T; 6], pressure: T, q: T, vol: T, de: &[T; 6]) -> T {
+        let half = T::splat(0.5);
+        let s_mid: [T; 6] = array(|i| half * (s[i] + self.s_old[i]));
+        let p_mid = half * (pressure + self.p_old);
+        let avg_vol = half * (vol + self.vol_old);
+        let q_mid = half * (q + self.q_old);
+        avg_vol * (contract(&s_mid, de) - (p_mid + q_mid) * (de[0] + de[1] + de[2]))
+    }
+}
+
+/// The nodal forces of the stress and the hourglass resultants R_a of the four modes,
+///   f_I = -sigma_eff . dV/dx_I - sum_a R_a gamma_aI,  sigma_eff = s - (p + q) I,
+/// with gamma_aI = Gamma_aI - (h_a . dV/dx_I) / V (`ModeShapes`) split so that the
+/// gradient part joins the stress: f_I = -(sigma_eff - M) . dV/dx_I - sum_a R_a Gamma_aI,
+/// M = sum_a R_a (x) h_a / V. `ptot` = p + q.
+#[inline(always)]
+pub(crate) fn nodal_forces<T: Real>(s: &[T; 6], ptot: T, resultants: &[[T; 3]; 4], h: &[[T; 3]; 4], grad: &[[T; 3]; 8], inv_v: T) -> [[T; 3]; 8] {
+    let mut a = [[s[0] - ptot, s[3], s[5]], [s[3], s[1] - ptot, s[4]], [s[5], s[4], s[2] - ptot]];
+    for (r, h) in resultants.iter().zip(h) {
+        let r = hex8::scale(*r, inv_v);
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] = a[i][j] - r[i] * h[j];
+            }
+        }
+    }
+    let spread = hex8::gamma_spread(resultants);
+    let mut force = spread;
+    for (f, (g, spread)) in force.iter_mut().zip(grad.iter().zip(&spread)) {
+        for i in 0..3 {
+            f[i] = -(a[i][0] * g[0] + a[i][1] * g[1] + a[i][2] * g[2]) - spread[i];
+        }
+    }
+    force
 }
 
 /// The wave speed c of the element step L_e / c: that of the fastest mode of the brick alone
@@ -270,11 +327,12 @@ pub fn step<M: Material>(
 /// alone sets it), 1.04 times for the 0.8 x 0.8 x 0.315 m bricks of the 0.63 m sheet (the damped
 /// normal strains set it); the 0.8 x 0.8 x 0.52 m bricks, set by their normal strains, keep theirs.
 #[inline(always)]
-fn free_brick_speed((lambda, mu): (f64, f64), rho: f64, edges: [f64; 3], zeta_inertia: f64) -> (f64, f64) {
-    let w2 = edges.map(|a| 1.0 / (a * a));
+fn free_brick_speed<T: Real>((lambda, mu): (f64, f64), rho: T, edges: [T; 3], zeta_inertia: f64) -> (T, T) {
+    let w2: [T; 3] = array(|i| T::splat(1.0) / (edges[i] * edges[i]));
     let mut scaled = w2;
-    scaled[2] /= zeta_inertia;
-    let normal = lambda.max(0.0) * (scaled[0] + scaled[1] + scaled[2]) + 2.0 * mu * scaled[0].max(scaled[1]).max(scaled[2]);
+    scaled[2] = scaled[2] / T::splat(zeta_inertia);
+    let (lambda, mu) = (T::splat(lambda.max(0.0)), T::splat(mu));
+    let normal = lambda * (scaled[0] + scaled[1] + scaled[2]) + T::splat(2.0) * mu * scaled[0].max(scaled[1]).max(scaled[2]);
     let largest_two = w2[0] + w2[1] + w2[2] - w2[0].min(w2[1]).min(w2[2]);
     let a_min = edges[0].min(edges[1]).min(edges[2]);
     (a_min * (normal / rho).sqrt(), a_min * (mu * largest_two / rho).sqrt())
@@ -282,12 +340,13 @@ fn free_brick_speed((lambda, mu): (f64, f64), rho: f64, edges: [f64; 3], zeta_in
 
 /// s <- s + (W s - s W) dt for the spin increments w = W dt (OpenRadioss srota3.F form).
 #[inline(always)]
-fn jaumann_rotate(s: &Sym, wx: f64, wy: f64, wz: f64) -> Sym {
+pub(crate) fn jaumann_rotate<T: Real>(s: &[T; 6], [wx, wy, wz]: [T; 3]) -> [T; 6] {
     let [xx, yy, zz, xy, yz, zx] = *s;
+    let two = T::splat(2.0);
     [
-        xx - 2.0 * wz * xy + 2.0 * wy * zx,
-        yy + 2.0 * wz * xy - 2.0 * wx * yz,
-        zz - 2.0 * wy * zx + 2.0 * wx * yz,
+        xx - two * wz * xy + two * wy * zx,
+        yy + two * wz * xy - two * wx * yz,
+        zz - two * wy * zx + two * wx * yz,
         xy + wz * (xx - yy) + wy * yz - wx * zx,
         yz + wx * (yy - zz) + wz * zx - wy * xy,
         zx + wy * (zz - xx) + wx * xy - wz * yz,
@@ -299,18 +358,18 @@ fn jaumann_rotate(s: &Sym, wx: f64, wy: f64, wz: f64) -> Sym {
 /// gamma_ak = Gamma_ak - (h_a . dV/dx_k) / V, evaluated as q_a = sum_k v_k Gamma_ak - L h_a
 /// (L = (1/V) sum_k v_k (x) dV/dx_k, the velocity gradient), so that gamma itself is never
 /// formed.
-struct ModeShapes {
-    h: [Vec3; 4],
-    rate: [Vec3; 4],
+pub(crate) struct ModeShapes<T> {
+    pub h: [[T; 3]; 4],
+    pub rate: [[T; 3]; 4],
 }
 
-impl ModeShapes {
+impl<T: Real> ModeShapes<T> {
     #[inline(always)]
-    fn new(x: &[Vec3; 8], v: &[Vec3; 8], l: &[[f64; 3]; 3]) -> Self {
+    pub fn new(x: &[[T; 3]; 8], v: &[[T; 3]; 8], l: &[[T; 3]; 3]) -> Self {
         let h = hex8::gamma_sums(x);
         let v_gamma = hex8::gamma_sums(v);
-        let rate = std::array::from_fn(|mode| {
-            let lh: Vec3 = std::array::from_fn(|i| hex8::dot(l[i], h[mode]));
+        let rate = array(|mode| {
+            let lh: [T; 3] = array(|i| hex8::dot(l[i], h[mode]));
             hex8::sub(v_gamma[mode], lh)
         });
         ModeShapes { h, rate }
@@ -326,7 +385,7 @@ impl ModeShapes {
 fn hourglass<M: Material>(
     mat: &M,
     p: &KernelParams,
-    shapes: &ModeShapes,
+    shapes: &ModeShapes<f64>,
     jac: &[Vec3; 3],
     vol: f64,
     rho: f64,
@@ -391,56 +450,99 @@ fn hourglass<M: Material>(
 ///   one across the longer edge is kept, k = G V / (48 max(a_j, a_k)^2): in a twisted plate the
 ///   transverse shear across the thin direction cancels against the w field;
 /// - mode xi eta zeta on u_i: k = E' V / (144 a_i^2), its shears left out.
-fn physical_stiffness(e_plate: f64, g: f64, vol: f64, a: [f64; 3]) -> [[f64; 3]; 4] {
-    let inv2 = a.map(|l| 1.0 / (l * l));
-    let (bend, twist) = (e_plate * vol / 48.0, g * vol / 48.0);
+#[inline(always)]
+pub(crate) fn physical_stiffness<T: Real>(e_plate: f64, g: f64, vol: T, a: [T; 3]) -> [[T; 3]; 4] {
+    let inv2: [T; 3] = array(|i| T::splat(1.0) / (a[i] * a[i]));
+    let (bend, twist) = (T::splat(e_plate) * vol / T::splat(48.0), T::splat(g) * vol / T::splat(48.0));
     let pairs = [(1, 2), (0, 2), (0, 1)];
-    let mut k = [[0.0; 3]; 4];
+    let mut k = [[T::splat(0.0); 3]; 4];
     for (mode, &(j, l)) in pairs.iter().enumerate() {
         for i in 0..3 {
             k[mode][i] = if i == j || i == l { bend * inv2[i] } else { twist * inv2[j].min(inv2[l]) };
         }
     }
     for i in 0..3 {
-        k[3][i] = bend * inv2[i] / 3.0;
+        k[3][i] = bend * inv2[i] / T::splat(3.0);
     }
     k
+}
+
+/// The plate modulus E' = E / (1 - nu^2) of the physical form, from K and G.
+#[inline(always)]
+pub(crate) fn plate_modulus(kb: f64, g: f64) -> f64 {
+    let e = 9.0 * kb * g / (3.0 * kb + g);
+    let nu = (3.0 * kb - 2.0 * g) / (6.0 * kb + 2.0 * g);
+    e / (1.0 - nu * nu)
+}
+
+/// The brick's co-rotational frame (the orthonormalised centre Jacobian columns e1, e2 and
+/// e3 = e1 x e2) and its edge lengths a along the natural directions.
+#[inline(always)]
+pub(crate) fn co_rotational_frame<T: Real>(jac: &[[T; 3]; 3]) -> ([[T; 3]; 3], [T; 3]) {
+    let a = hex8::edge_lengths(jac);
+    let inv_half_a0 = T::splat(2.0) / a[0];
+    let e1 = hex8::scale(jac[0], inv_half_a0);
+    let t = hex8::sub(jac[1], hex8::scale(e1, hex8::dot(jac[1], e1)));
+    let inv_tn = T::splat(1.0) / hex8::dot(t, t).sqrt();
+    let e2 = hex8::scale(t, inv_tn);
+    let e3 = hex8::cross(e1, e2);
+    ([e1, e2, e3], a)
+}
+
+/// The physical form's step for an intact brick: the local hourglass displacements q (in the
+/// co-rotational `frame`) grow by dt times the local mode rates, and the resultants are the
+/// stiffness times q, back in the global frame. Returns the resultants and the hourglass work
+/// of the step (trapezoid in q).
+#[inline(always)]
+pub(crate) fn physical_resultants<T: Real>(rates: &[[T; 3]; 4], frame: &[[T; 3]; 3], stiffness: &[[T; 3]; 4], dt: T, q: &mut [[T; 3]; 4]) -> ([[T; 3]; 4], T) {
+    let half = T::splat(0.5);
+    let mut resultants = [[T::splat(0.0); 3]; 4];
+    let mut power = T::splat(0.0);
+    for (mode, resultant) in resultants.iter_mut().enumerate() {
+        let local_rate: [T; 3] = array(|m| hex8::dot(frame[m], rates[mode]));
+        let old = q[mode];
+        q[mode] = array(|i| old[i] + dt * local_rate[i]);
+        let k = stiffness[mode];
+        let local_force: [T; 3] = array(|i| k[i] * q[mode][i]);
+        let work: [T; 3] = array(|i| k[i] * half * (old[i] + q[mode][i]) * local_rate[i]);
+        power = power + (work[0] + work[1] + work[2]);
+        *resultant = array(|i| frame[0][i] * local_force[0] + frame[1][i] * local_force[1] + frame[2][i] * local_force[2]);
+    }
+    (resultants, power * dt)
+}
+
+/// The largest amount by which the bending hourglass modes raise an axial stress at a corner
+/// of the brick above its centre value: for each local axis the sum of the modes' fibre
+/// stresses E' q / (4 a) on it (`corner_tension`).
+#[inline(always)]
+pub(crate) fn fibre_reach<T: Real>(q: &[[T; 3]; 4], a: [T; 3], e_plate: f64) -> T {
+    let amplitude = |mode: usize, axis: usize| T::splat(e_plate) * q[mode][axis] / (T::splat(4.0) * a[axis]);
+    let pairs = [(1, 2), (0, 2), (0, 1)];
+    let mut reach = [T::splat(0.0); 3];
+    for (mode, &(j, l)) in pairs.iter().enumerate() {
+        reach[j] = reach[j] + amplitude(mode, j).abs();
+        reach[l] = reach[l] + amplitude(mode, l).abs();
+    }
+    for i in 0..3 {
+        reach[i] = reach[i] + amplitude(3, i).abs();
+    }
+    T::splat(0.0).max(reach[0]).max(reach[1]).max(reach[2])
 }
 
 /// Physical hourglass stabilisation: local hourglass displacements, stored in the element's
 /// co-rotational frame (orthonormalised centre Jacobian), times `physical_stiffness`. Returns
 /// the resultants and `corner_tension` of the new hourglass displacements.
 #[inline(always)]
-fn physical_hourglass<M: Material>(mat: &M, shapes: &ModeShapes, jac: &[Vec3; 3], vol: f64, dt: f64, st: &mut ElementState) -> ([Vec3; 4], Option<Vec3>) {
-    let mut resultants = [[0.0; 3]; 4];
+fn physical_hourglass<M: Material>(mat: &M, shapes: &ModeShapes<f64>, jac: &[Vec3; 3], vol: f64, dt: f64, st: &mut ElementState) -> ([Vec3; 4], Option<Vec3>) {
     if st.mp.failed {
-        return (resultants, None);
+        return ([[0.0; 3]; 4], None);
     }
-    // Co-rotational frame from the centre Jacobian columns and the edge lengths.
-    let a = hex8::edge_lengths(jac);
-    let inv_half_a0 = 2.0 / a[0];
-    let e1 = jac[0].map(|c| c * inv_half_a0);
-    let t = hex8::sub(jac[1], e1.map(|c| c * hex8::dot(jac[1], e1)));
-    let inv_tn = 1.0 / hex8::dot(t, t).sqrt();
-    let e2 = t.map(|c| c * inv_tn);
-    let e3 = hex8::cross(e1, e2);
-    let frame = [e1, e2, e3];
-    let (kb, g) = (mat.bulk_modulus(), mat.shear_modulus());
-    let e = 9.0 * kb * g / (3.0 * kb + g);
-    let nu = (3.0 * kb - 2.0 * g) / (6.0 * kb + 2.0 * g);
-    let e_plate = e / (1.0 - nu * nu);
+    let (frame, a) = co_rotational_frame(jac);
+    let g = mat.shear_modulus();
+    let e_plate = plate_modulus(mat.bulk_modulus(), g);
     let stiffness = physical_stiffness(e_plate, g, vol, a);
-    let mut power = 0.0;
-    for (mode, resultant) in resultants.iter_mut().enumerate() {
-        let local_rate = frame.map(|e| hex8::dot(e, shapes.rate[mode]));
-        let q = &mut st.hourglass_force[mode];
-        let old = *q;
-        *q = [0, 1, 2].map(|i| old[i] + dt * local_rate[i]);
-        let local_force = [0, 1, 2].map(|i| stiffness[mode][i] * q[i]);
-        power += (0..3).map(|i| stiffness[mode][i] * 0.5 * (old[i] + q[i]) * local_rate[i]).sum::<f64>();
-        *resultant = [0, 1, 2].map(|i| (0..3).map(|m| frame[m][i] * local_force[m]).sum::<f64>());
-    }
-    st.hourglass_energy += power * dt;
+    let (resultants, work) = physical_resultants(&shapes.rate, &frame, &stiffness, dt, &mut st.hourglass_force);
+    st.hourglass_energy += work;
     let strength = mat.tensile_strength();
     if !strength.is_finite() {
         return (resultants, None);
@@ -461,17 +563,9 @@ fn corner_tension(mp: &MaterialPoint, q: &[Vec3; 4], frame: [Vec3; 3], a: [f64; 
     // E' 2 delta / a_axis = E' q / (4 a_axis).
     let amplitude = |mode: usize, axis: usize| e_plate * q[mode][axis] / (4.0 * a[axis]);
     let pairs = [(1, 2), (0, 2), (0, 1)];
-    let mut reach = [0.0; 3];
-    for (mode, &(j, l)) in pairs.iter().enumerate() {
-        reach[j] += amplitude(mode, j).abs();
-        reach[l] += amplitude(mode, l).abs();
-    }
-    for i in 0..3 {
-        reach[i] += amplitude(3, i).abs();
-    }
     // Cheap bounds first: the corner eigenvalue exceeds the centre's by at most the largest
     // reach, and the centre's is at most `largest_eigenvalue_bound`.
-    let reach_max = reach.iter().cloned().fold(0.0, f64::max);
+    let reach_max = fibre_reach(q, a, e_plate);
     if largest_eigenvalue_bound(&mp.deviator) - mp.pressure + reach_max < strength {
         return None;
     }

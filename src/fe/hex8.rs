@@ -8,6 +8,8 @@
 //! dV/dx_I vanishes identically, which is why this operator passes the patch test on
 //! distorted meshes (models.md section 3; MacNeal & Harder 1985).
 
+use crate::fe::lanes::{array, Real};
+
 pub type Vec3 = [f64; 3];
 
 /// Local renumbering that carries node 0 to node I by a rotation of the reference cube:
@@ -36,7 +38,7 @@ pub const GAMMA: [[f64; 8]; 4] = [
 /// A = u0 - u2 - u4 + u6, B = u1 - u3 - u5 + u7, C = u4 - u5 + u6 - u7, D = u0 - u1 + u2 - u3,
 /// the sums are (A + B, A - B, C + D, C - D) (16 additions a component instead of 32).
 #[inline(always)]
-pub fn gamma_sums(u: &[Vec3; 8]) -> [Vec3; 4] {
+pub fn gamma_sums<T: Real>(u: &[[T; 3]; 8]) -> [[T; 3]; 4] {
     let a = add(sub(u[0], u[2]), sub(u[6], u[4]));
     let b = add(sub(u[1], u[3]), sub(u[7], u[5]));
     let c = add(sub(u[4], u[5]), sub(u[6], u[7]));
@@ -48,39 +50,44 @@ pub fn gamma_sums(u: &[Vec3; 8]) -> [Vec3; 4] {
 /// b = r0 - r1, c = r2 + r3, d = r2 - r3 the nodes get a + d, b - d, d - a, -(b + d), c - a,
 /// -(b + c), a + c, b - c.
 #[inline(always)]
-pub fn gamma_spread(r: &[Vec3; 4]) -> [Vec3; 8] {
+pub fn gamma_spread<T: Real>(r: &[[T; 3]; 4]) -> [[T; 3]; 8] {
     let (a, b, c, d) = (add(r[0], r[1]), sub(r[0], r[1]), add(r[2], r[3]), sub(r[2], r[3]));
-    let neg = |u: Vec3| u.map(|x| -x);
+    let neg = |u: [T; 3]| [-u[0], -u[1], -u[2]];
     [add(a, d), sub(b, d), sub(d, a), neg(add(b, d)), sub(c, a), neg(add(b, c)), add(a, c), sub(b, c)]
 }
 
 #[inline(always)]
-pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
+pub fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 #[inline(always)]
-pub fn sub(a: Vec3, b: Vec3) -> Vec3 {
+pub fn sub<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 #[inline(always)]
-pub fn add(a: Vec3, b: Vec3) -> Vec3 {
+pub fn add<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 #[inline(always)]
-pub fn dot(a: Vec3, b: Vec3) -> f64 {
+pub fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+/// a s for a scalar s.
+#[inline(always)]
+pub fn scale<T: Real>(a: [T; 3], s: T) -> [T; 3] {
+    [a[0] * s, a[1] * s, a[2] * s]
 }
 
 /// Returns (dV/dx_I for I = 0..8, V). Coordinates are taken relative to the centroid to
 /// keep round-off independent of where the element sits.
 #[inline(always)]
-pub fn volume_gradient(x: &[Vec3; 8]) -> ([Vec3; 8], f64) {
-    let mut c = [0.0; 3];
+pub fn volume_gradient<T: Real>(x: &[[T; 3]; 8]) -> ([[T; 3]; 8], T) {
+    let mut c = [T::splat(0.0); 3];
     for p in x {
         c = add(c, *p);
     }
-    let c = c.map(|s| s * 0.125);
-    let p: [Vec3; 8] = std::array::from_fn(|k| sub(x[k], c));
+    let c = scale(c, T::splat(0.125));
+    let p: [[T; 3]; 8] = array(|k| sub(x[k], c));
     // dV/dx_0 = (1/12) [p1 x (p4 + p5 - p2 - p3) + p3 x (p2 - p4 - p7) + p4 x (p7 - p5)],
     // written out for every node with the renumbering of `ROTATED` (unrolled by the macro).
     macro_rules! node_gradient {
@@ -89,7 +96,7 @@ pub fn volume_gradient(x: &[Vec3; 8]) -> ([Vec3; 8], f64) {
             let t1 = cross(p[r[1]], sub(add(p[r[4]], p[r[5]]), add(p[r[2]], p[r[3]])));
             let t2 = cross(p[r[3]], sub(p[r[2]], add(p[r[4]], p[r[7]])));
             let t3 = cross(p[r[4]], sub(p[r[7]], p[r[5]]));
-            add(add(t1, t2), t3).map(|s| s * (1.0 / 12.0))
+            scale(add(add(t1, t2), t3), T::splat(1.0 / 12.0))
         }};
     }
     let grad = [
@@ -102,9 +109,12 @@ pub fn volume_gradient(x: &[Vec3; 8]) -> ([Vec3; 8], f64) {
         node_gradient!(ROTATED[6]),
         node_gradient!(ROTATED[7]),
     ];
-    let vol: f64 = (0..8).map(|k| dot(grad[k], p[k])).sum();
     // Euler's theorem for the homogeneous cubic V: V = (1/3) sum_I x_I . dV/dx_I.
-    (grad, vol / 3.0)
+    let mut vol = dot(grad[0], p[0]);
+    for k in 1..8 {
+        vol = vol + dot(grad[k], p[k]);
+    }
+    (grad, vol / T::splat(3.0))
 }
 
 /// Natural coordinates of the 8 nodes (xi, eta, zeta).
@@ -116,12 +126,12 @@ pub const NATURAL: [[f64; 8]; 3] = [
 
 /// Columns of the Jacobian at the brick's centre, dx/dxi_m = (1/8) sum_k xi_mk x_k.
 #[inline(always)]
-pub fn centre_jacobian(x: &[Vec3; 8]) -> [Vec3; 3] {
-    let mut jac = [[0.0; 3]; 3];
+pub fn centre_jacobian<T: Real>(x: &[[T; 3]; 8]) -> [[T; 3]; 3] {
+    let mut jac = [[T::splat(0.0); 3]; 3];
     for (m, c) in jac.iter_mut().enumerate() {
         for k in 0..8 {
             for i in 0..3 {
-                c[i] += 0.125 * NATURAL[m][k] * x[k][i];
+                c[i] = c[i] + T::splat(0.125 * NATURAL[m][k]) * x[k][i];
             }
         }
     }
@@ -131,19 +141,19 @@ pub fn centre_jacobian(x: &[Vec3; 8]) -> [Vec3; 3] {
 /// Edge lengths of the brick along its natural directions, a_m = 2 |dx/dxi_m| from the centre
 /// Jacobian (for a parallelepiped, its edges).
 #[inline(always)]
-pub fn edge_lengths(jac: &[Vec3; 3]) -> [f64; 3] {
-    jac.map(|c| 2.0 * dot(c, c).sqrt())
+pub fn edge_lengths<T: Real>(jac: &[[T; 3]; 3]) -> [T; 3] {
+    array(|m| T::splat(2.0) * dot(jac[m], jac[m]).sqrt())
 }
 
 /// Largest face area, for the characteristic length L_e = V / A_max (LS-DYNA solids).
 #[inline(always)]
-pub fn max_face_area(x: &[Vec3; 8]) -> f64 {
-    let mut max_sq: f64 = 0.0;
+pub fn max_face_area<T: Real>(x: &[[T; 3]; 8]) -> T {
+    let mut max_sq = T::splat(0.0);
     for f in &crate::fe::mesh::HEX_FACES {
         let n = cross(sub(x[f[2]], x[f[0]]), sub(x[f[3]], x[f[1]]));
         max_sq = max_sq.max(dot(n, n));
     }
-    0.5 * max_sq.sqrt()
+    T::splat(0.5) * max_sq.sqrt()
 }
 
 #[cfg(test)]

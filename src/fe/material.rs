@@ -14,6 +14,7 @@
 //! fails the element or opens a smeared crack normal to the principal direction (`Crack`).
 
 use crate::fe::hex8::{cross, dot};
+use crate::fe::lanes::{Lanes, Mask, Real};
 
 /// Symmetric tensor in Voigt order xx, yy, zz, xy, yz, zx (tensor shear components).
 pub type Sym = [f64; 6];
@@ -64,6 +65,10 @@ pub trait Material: Sync + Send {
     fn tensile_strength(&self) -> f64 {
         f64::INFINITY
     }
+    /// The material as the four-lane kernel (`fe::element_lanes`) advances it, where it can.
+    fn four_lanes(&self) -> Option<&ElasticPlasticFailure> {
+        None
+    }
     /// The element's largest principal stress has reached `tensile_strength` with principal
     /// direction `normal`: what happens to it.
     fn tensile_failure(&self, _mp: &mut MaterialPoint, _normal: [f64; 3]) -> TensileOutcome {
@@ -89,20 +94,20 @@ pub trait Material: Sync + Send {
 }
 
 #[inline(always)]
-pub fn trace(a: &Sym) -> f64 {
+pub fn trace<T: Real>(a: &[T; 6]) -> T {
     a[0] + a[1] + a[2]
 }
 
 /// a : b for symmetric tensors stored with tensor (not engineering) shear.
 #[inline(always)]
-pub fn contract(a: &Sym, b: &Sym) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + 2.0 * (a[3] * b[3] + a[4] * b[4] + a[5] * b[5])
+pub fn contract<T: Real>(a: &[T; 6], b: &[T; 6]) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + T::splat(2.0) * (a[3] * b[3] + a[4] * b[4] + a[5] * b[5])
 }
 
 /// Von Mises equivalent stress sqrt(3/2 s:s) of a deviator.
 #[inline(always)]
-pub fn von_mises(s: &Sym) -> f64 {
-    (1.5 * contract(s, s)).sqrt()
+pub fn von_mises<T: Real>(s: &[T; 6]) -> T {
+    (T::splat(1.5) * contract(s, s)).sqrt()
 }
 
 /// Largest eigenvalue of a deviator (trace 0), in closed form: with J2 = s:s/2 and J3 = det s,
@@ -124,9 +129,9 @@ pub fn largest_eigenvalue(s: &Sym) -> f64 {
 /// form at theta = 0, reached for a deviator of uniaxial tension), computed as there so that
 /// the bound is not below it by a rounding.
 #[inline(always)]
-pub fn largest_eigenvalue_bound(s: &Sym) -> f64 {
-    let j2 = 0.5 * contract(s, s);
-    2.0 * (j2 / 3.0).sqrt()
+pub fn largest_eigenvalue_bound<T: Real>(s: &[T; 6]) -> T {
+    let j2 = T::splat(0.5) * contract(s, s);
+    T::splat(2.0) * (j2 / T::splat(3.0)).sqrt()
 }
 
 /// The direction of the largest principal stress sigma_1 = s_1 - p of a deviator and pressure
@@ -171,13 +176,14 @@ fn traction(a: &Sym, n: &[f64; 3]) -> [f64; 3] {
 }
 
 #[inline(always)]
-fn add_elastic_deviator(s: &mut Sym, de: &Sym, g: f64) {
-    let mean = trace(de) / 3.0;
+fn add_elastic_deviator<T: Real>(s: &mut [T; 6], de: &[T; 6], g: T) {
+    let mean = trace(de) / T::splat(3.0);
+    let two_g = T::splat(2.0) * g;
     for i in 0..3 {
-        s[i] += 2.0 * g * (de[i] - mean);
+        s[i] = s[i] + two_g * (de[i] - mean);
     }
     for i in 3..6 {
-        s[i] += 2.0 * g * de[i];
+        s[i] = s[i] + two_g * de[i];
     }
 }
 
@@ -286,16 +292,7 @@ impl Material for ElasticPlasticFailure {
             fail(mp, p);
             return false;
         }
-        add_elastic_deviator(&mut mp.deviator, de, self.shear);
-        // Radial return (Krieg & Krieg 1977), one step: d_eps_p = (q* - sigma_y)/(3G + E_p).
-        let q_trial = von_mises(&mp.deviator);
-        let sigma_y = self.yield_stress + self.hardening * mp.plastic_strain;
-        if q_trial > sigma_y {
-            let d_eps_p = (q_trial - sigma_y) / (3.0 * self.shear + self.hardening);
-            let scale = (sigma_y + self.hardening * d_eps_p) / q_trial;
-            mp.deviator.iter_mut().for_each(|s| *s *= scale);
-            mp.plastic_strain += d_eps_p;
-        }
+        self.elastic_plastic(&mut mp.deviator, &mut mp.plastic_strain, de);
         // The crack's opening strain is not carried by the solid's volume.
         mp.pressure = p + self.bulk * mp.crack_strain;
         if let (TensileResponse::Crack { friction }, true) = (self.tensile_response, mp.cracked()) {
@@ -309,6 +306,9 @@ impl Material for ElasticPlasticFailure {
     }
     fn tensile_strength(&self) -> f64 {
         self.tensile_strength
+    }
+    fn four_lanes(&self) -> Option<&ElasticPlasticFailure> {
+        Some(self)
     }
     fn tensile_failure(&self, mp: &mut MaterialPoint, normal: [f64; 3]) -> TensileOutcome {
         match self.tensile_response {
@@ -333,6 +333,37 @@ impl Material for ElasticPlasticFailure {
 }
 
 impl ElasticPlasticFailure {
+    /// Elastic predictor and radial return (Krieg & Krieg 1977), one step:
+    /// d_eps_p = (q* - sigma_y)/(3G + E_p) where the trial von Mises stress q* exceeds
+    /// sigma_y = SIGY + E_p eps_p, and the deviator scaled by (sigma_y + E_p d_eps_p) / q*.
+    #[inline(always)]
+    fn elastic_plastic<T: Real>(&self, deviator: &mut [T; 6], plastic_strain: &mut T, de: &[T; 6]) {
+        add_elastic_deviator(deviator, de, T::splat(self.shear));
+        let q_trial = von_mises(deviator);
+        let hardening = T::splat(self.hardening);
+        let sigma_y = T::splat(self.yield_stress) + hardening * *plastic_strain;
+        let d_eps_p = (q_trial - sigma_y) / T::splat(3.0 * self.shear + self.hardening);
+        let scale = (sigma_y + hardening * d_eps_p) / q_trial;
+        for s in deviator.iter_mut() {
+            *s = T::select_lt(sigma_y, q_trial, *s * scale, *s);
+        }
+        *plastic_strain = T::select_lt(sigma_y, q_trial, *plastic_strain + d_eps_p, *plastic_strain);
+    }
+
+    /// `update` for four material points that have neither failed nor cracked (the four-lane
+    /// kernel, `fe::element_lanes`): the deviator and plastic strain in place; returns the new
+    /// pressures and the lanes whose material fails in this step.
+    #[inline(always)]
+    pub fn update_lanes(&self, deviator: &mut [Lanes; 6], plastic_strain: &mut Lanes, crack_strain: Lanes, de: &[Lanes; 6], vol_ratio: Lanes) -> (Lanes, Mask) {
+        let p = vol_ratio.map(|r| log_pressure(self.bulk, r));
+        self.elastic_plastic(deviator, plastic_strain, de);
+        let pressure = p + Lanes::splat(self.bulk) * crack_strain;
+        let fails = crate::fe::lanes::array(|i| {
+            plastic_strain.0[i] >= self.failure_strain || pressure.0[i] <= self.cutoff_pressure || crack_strain.0[i] >= self.failure_strain
+        });
+        (pressure, fails)
+    }
+
     /// Return to the crack conditions (fixed smeared crack, normal n):
     /// 1. normal: the crack takes the strain d e_c = sigma_nn / (K + 4G/3) that brings sigma_nn to
     ///    zero while it is open (e_c > 0) or opening (sigma_nn > 0), bounded by e_c >= 0 (closed:

@@ -13,10 +13,10 @@ use rayon::prelude::*;
 
 use crate::fe::cohesive::CohesiveLaw;
 use crate::fe::contact::{self, Clearance, ContactInput, Revealed, RigidContact};
-use crate::fe::element::{self, ElementState, Event};
+use crate::fe::element::ElementState;
+use crate::fe::element_pass::{element_loop, PassSummary, EVENT_FAILED, EVENT_NONE, EVENT_TENSION};
 use crate::fe::energy::Energies;
 use crate::fe::hex8::{self, Vec3};
-use crate::fe::material::Material;
 use crate::fe::mesh::{Face, Incidence, NO_ELEMENT};
 use crate::fe::model::{MaterialModel, Model};
 use crate::fe::rigid::RigidBody;
@@ -198,9 +198,6 @@ pub struct Simulation {
 const FREE: u32 = u32::MAX;
 /// Fixed chunk of the ordered parallel sums (independent of the thread count).
 const NODE_CHUNK: usize = 4096;
-const EVENT_NONE: u8 = 0;
-const EVENT_FAILED: u8 = 1;
-const EVENT_TENSION: u8 = 2;
 
 impl Simulation {
     /// Sets up the state at t = 0; `threads = 0` uses all cores.
@@ -1001,171 +998,6 @@ impl Simulation {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn element_loop<M: Material>(
-    mat: &M,
-    kernel: (element::KernelParams, f64),
-    water: Option<&crate::fe::water::Water>,
-    mesh: &crate::fe::mesh::Mesh,
-    x: &[Vec3],
-    v: &[Vec3],
-    dt: f64,
-    elements: &mut [ElementState],
-    forces: &mut [[Vec3; 8]],
-    buoyancy: &mut [f64],
-    (events, normals): (&mut [u8], &mut [Vec3]),
-) -> PassSummary {
-    const CHUNK: usize = 256;
-    let wide = wide_vectors();
-    let input = PassInput { mat, kernel, water, mesh, x, v, dt };
-    let chunks: Vec<PassSummary> = elements
-        .par_chunks_mut(CHUNK)
-        .zip(forces.par_chunks_mut(CHUNK))
-        .zip(buoyancy.par_chunks_mut(CHUNK))
-        .zip(events.par_chunks_mut(CHUNK))
-        .zip(normals.par_chunks_mut(CHUNK))
-        .enumerate()
-        .map(|(c, out)| {
-            let chunk = ElementChunk { first: c * CHUNK, out };
-            if wide {
-                // SAFETY: `wide_vectors` found AVX2 and FMA on this CPU.
-                #[cfg(target_arch = "x86_64")]
-                return unsafe { chunk_pass_avx2(&input, chunk) };
-            }
-            chunk_pass(&input, chunk)
-        })
-        .collect();
-    // Combined in chunk order: the sums do not depend on the thread count.
-    chunks.into_iter().fold(PassSummary::default(), |a, b| PassSummary {
-        dt_min: a.dt_min.min(b.dt_min),
-        dt_element: if b.dt_min < a.dt_min { b.dt_element } else { a.dt_element },
-        inverted: first_by_index(a.inverted, b.inverted),
-        failed: a.failed + b.failed,
-        tension: a.tension + b.tension,
-        internal: a.internal + b.internal,
-        hourglass: a.hourglass + b.hourglass,
-        eroded_now: a.eroded_now + b.eroded_now,
-        live: a.live + b.live,
-    })
-}
-
-/// Whether this CPU has AVX2 and FMA, for `chunk_pass_avx2` (false off x86-64).
-fn wide_vectors() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    return std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
-    #[cfg(not(target_arch = "x86_64"))]
-    false
-}
-
-/// What every chunk of the element pass reads: the material, the kernel's parameters and the
-/// thickness-inertia factor, the water, the mesh, positions, half-step velocities and the step.
-struct PassInput<'a, M> {
-    mat: &'a M,
-    kernel: (element::KernelParams, f64),
-    water: Option<&'a crate::fe::water::Water>,
-    mesh: &'a crate::fe::mesh::Mesh,
-    x: &'a [Vec3],
-    v: &'a [Vec3],
-    dt: f64,
-}
-
-/// One chunk of the element pass: its first element and its slices of the element states,
-/// nodal forces, buoyancy, events and tension normals.
-type ChunkOut<'a> = ((((&'a mut [ElementState], &'a mut [[Vec3; 8]]), &'a mut [f64]), &'a mut [u8]), &'a mut [Vec3]);
-struct ElementChunk<'a> {
-    first: usize,
-    out: ChunkOut<'a>,
-}
-
-/// `chunk_pass` compiled for AVX2 and FMA. The code is the same and so are the results, to
-/// the bit: Rust does not contract a * b + c into a fused multiply-add nor reorder
-/// floating-point operations, so the wider instructions round every operation as SSE2 does
-/// (`the_avx2_element_pass_gives_the_generic_bits`; the default case's results.h5, with and
-/// without discrete cracks, identical in every dataset). Measured on test 301 (1 s, 2 threads,
-/// median of 8 alternating pairs, session 21): the element pass 8.4 % and the step 4.6 % faster.
-/// The kernel's functions are `#[inline(always)]` so that they are compiled into this one.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn chunk_pass_avx2<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> PassSummary {
-    chunk_pass(input, chunk)
-}
-
-#[inline(always)]
-fn chunk_pass<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> PassSummary {
-    let PassInput { mat, kernel: (kernel, zeta_inertia), water, mesh, x, v, dt } = *input;
-    let ((((els, fs), bs), evs), ns) = chunk.out;
-    let mut sum = PassSummary::default();
-    let each = els.iter_mut().zip(fs.iter_mut()).zip(bs.iter_mut()).zip(evs.iter_mut().zip(ns.iter_mut()));
-    for (i, (((st, f), b), (ev, normal))) in each.enumerate() {
-        let e = chunk.first + i;
-        let hex = &mesh.hexes[e];
-        let xe: [Vec3; 8] = std::array::from_fn(|k| x[hex[k] as usize]);
-        let ve: [Vec3; 8] = std::array::from_fn(|k| v[hex[k] as usize]);
-        let (dt_e, event) = element::step(mat, &kernel, zeta_inertia, &xe, &ve, dt, st, f);
-        // An eroded element's mass stays on its nodes (LS-DYNA erosion), and so does its
-        // buoyancy: the crushed ice still floats (docs/fe-model.md, "Water").
-        *b = match water {
-            Some(w) if st.alive => w.nodal_buoyancy(&xe, st.volume),
-            Some(w) => w.nodal_buoyancy(&xe, st.volume0),
-            None => 0.0,
-        };
-        if dt_e < sum.dt_min {
-            sum.dt_min = dt_e;
-            sum.dt_element = e;
-        }
-        if st.alive {
-            sum.live += 1;
-            sum.internal += st.internal_energy;
-            sum.hourglass += st.hourglass_energy;
-        }
-        match event {
-            Event::None => {}
-            Event::Failed => {
-                sum.failed += 1;
-                *ev = EVENT_FAILED;
-                if !st.alive {
-                    sum.eroded_now += st.internal_energy + st.hourglass_energy;
-                }
-            }
-            Event::Inverted(vol) => {
-                if sum.inverted.is_none() {
-                    sum.inverted = Some((e, vol));
-                }
-            }
-            Event::Tension(n) => {
-                sum.tension += 1;
-                *ev = EVENT_TENSION;
-                *normal = n;
-            }
-        }
-    }
-    sum
-}
-
-/// What one element pass found: the stable step and its element, the first inverted element, the failures,
-/// and the energies of the live elements (and of those that eroded in this pass).
-#[derive(Debug, Clone, Copy)]
-struct PassSummary {
-    dt_min: f64,
-    /// The element with the smallest dt_e (the first of equals).
-    dt_element: usize,
-    inverted: Option<(usize, f64)>,
-    failed: usize,
-    /// Elements asking for a discrete crack.
-    tension: usize,
-    internal: f64,
-    hourglass: f64,
-    eroded_now: f64,
-    /// Elements alive after the pass.
-    live: usize,
-}
-
-impl Default for PassSummary {
-    fn default() -> Self {
-        PassSummary { dt_min: f64::INFINITY, dt_element: 0, inverted: None, failed: 0, tension: 0, internal: 0.0, hourglass: 0.0, eroded_now: 0.0, live: 0 }
-    }
-}
-
 /// Node -> exterior face incidence, face indices ascending.
 pub(crate) fn node_faces(faces: &[Face], n_nodes: usize) -> Incidence {
     Incidence::from_pairs(n_nodes, faces.iter().enumerate().flat_map(|(k, f)| f.nodes.iter().map(move |&n| (n, k as u32))))
@@ -1209,14 +1041,6 @@ fn face_area(f: &Face, x: &[Vec3]) -> f64 {
     hex8::dot(a, a).sqrt()
 }
 
-fn first_by_index(a: Option<(usize, f64)>, b: Option<(usize, f64)>) -> Option<(usize, f64)> {
-    match (a, b) {
-        (Some(p), Some(q)) => Some(if p.0 <= q.0 { p } else { q }),
-        (p, None) => p,
-        (None, q) => q,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1228,51 +1052,6 @@ mod tests {
         let kernel = KernelParams::default();
         let mesh = block([0.0; 3], [1.0; 3], [2, 2, 2]).unwrap();
         Model::new(mesh, MaterialModel::Elastic(Elastic { bulk: 1e6, shear: 5e5 }), 1.0, kernel)
-    }
-
-    /// The AVX2 build of the element pass (`chunk_pass_avx2`) must give the generic pass's
-    /// results to the bit: the same IEEE operations in the same order, wider registers only.
-    /// Distorted bricks of seed 002 ice with a tensile strength, sheared and stretched hard
-    /// enough that some yield and some reach the strength (the corner-tension path), under
-    /// both hourglass forms.
-    #[test]
-    fn the_avx2_element_pass_gives_the_generic_bits() {
-        if !wide_vectors() {
-            return; // nothing to compare on this CPU
-        }
-        let mesh = block([0.0; 3], [2.4, 1.6, 0.52], [3, 2, 2]).unwrap();
-        let wobble = |k: usize, d: usize| ((k * 7 + d * 3) % 11) as f64 / 11.0 - 0.5;
-        let x: Vec<Vec3> = mesh.coords.iter().enumerate().map(|(k, c)| std::array::from_fn(|d| c[d] + 0.04 * wobble(k, d))).collect();
-        let v: Vec<Vec3> = mesh.coords.iter().enumerate().map(|(k, c)| [0.3 * c[2] + 0.2 * wobble(k, 0), -0.1 * c[0] * c[2], 0.05 * c[0] + 0.1 * wobble(k + 5, 2)]).collect();
-        let material = crate::fe::material::ElasticPlasticFailure { tensile_strength: 0.5e6, ..crate::fe::material::ElasticPlasticFailure::seed_002_ice() };
-        for hourglass in [element::HourglassForm::Physical, element::HourglassForm::Viscous] {
-            let kernel = (KernelParams { hourglass, ..KernelParams::default() }, 8.0);
-            let n = mesh.hexes.len();
-            let water = crate::fe::water::Water { density: 1025.0, level: 0.3, gravity: 9.81, drag_coefficient: 1.0 };
-            let mut runs = Vec::new();
-            for wide in [false, true] {
-                let mut states: Vec<ElementState> = mesh.hexes.iter().map(|h| ElementState::new(hex8::volume_gradient(&h.map(|i| mesh.coords[i as usize])).1, 910.0)).collect();
-                let (mut forces, mut buoyancy) = (vec![[[0.0; 3]; 8]; n], vec![0.0; n]);
-                let (mut events, mut normals) = (vec![0u8; n], vec![[0.0; 3]; n]);
-                let mut summaries = Vec::new();
-                for step in 0..40 {
-                    let xs: Vec<Vec3> = x.iter().zip(&v).map(|(x, v)| std::array::from_fn(|d| x[d] + 2e-4 * step as f64 * v[d])).collect();
-                    let chunk = ElementChunk { first: 0, out: ((((&mut states[..], &mut forces[..]), &mut buoyancy[..]), &mut events[..]), &mut normals[..]) };
-                    let input = PassInput { mat: &material, kernel, water: Some(&water), mesh: &mesh, x: &xs, v: &v, dt: 2e-4 };
-                    let sum = if wide {
-                        // SAFETY: `wide_vectors` found AVX2 and FMA above.
-                        unsafe { chunk_pass_avx2(&input, chunk) }
-                    } else {
-                        chunk_pass(&input, chunk)
-                    };
-                    summaries.push(sum);
-                }
-                assert!(states.iter().any(|st| st.mp.plastic_strain > 0.0), "{hourglass:?}: no brick yielded");
-                assert!(summaries.iter().any(|s| s.failed > 0), "{hourglass:?}: no brick reached the strength");
-                runs.push(format!("{states:?} {forces:?} {buoyancy:?} {events:?} {normals:?} {summaries:?}"));
-            }
-            assert!(runs[0] == runs[1], "{hourglass:?}: the AVX2 pass differs from the generic one");
-        }
     }
 
     #[test]
