@@ -182,19 +182,22 @@ mod tests {
         let b = Lanes([0.25, 0.0, 2.0, -7.0]);
         for i in 0..LANES {
             let (x, y) = (a.0[i], b.0[i]);
-            for (got, want) in [
-                ((a + b).0[i], x + y),
-                ((a - b).0[i], x - y),
-                ((a * b).0[i], x * y),
-                ((a / b).0[i], x / y),
-                ((-a).0[i], -x),
-                (a.min(b).0[i], x.min(y)),
-                (a.max(b).0[i], x.max(y)),
-                (a.abs().0[i], x.abs()),
-                (b.abs().sqrt().0[i], y.abs().sqrt()),
+            for (got, want, min_max) in [
+                ((a + b).0[i], x + y, false),
+                ((a - b).0[i], x - y, false),
+                ((a * b).0[i], x * y, false),
+                ((a / b).0[i], x / y, false),
+                ((-a).0[i], -x, false),
+                (a.min(b).0[i], x.min(y), true),
+                (a.max(b).0[i], x.max(y), true),
+                (a.abs().0[i], x.abs(), false),
+                (b.abs().sqrt().0[i], y.abs().sqrt(), false),
             ] {
-                // NaN's sign and payload are not specified (Rust's f64 docs): any NaN is one.
-                assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()), "lane {i}: {got} against {want}");
+                // Not specified by Rust's f64 docs, so not compared: a NaN's sign and payload,
+                // and the sign of min/max of two zeros (the kernel takes these of positive
+                // lengths, areas and speeds only).
+                let unspecified = (got.is_nan() && want.is_nan()) || (min_max && x == 0.0 && y == 0.0);
+                assert!(got.to_bits() == want.to_bits() || unspecified, "lane {i}: {got} against {want}");
             }
         }
         assert_eq!(a.lt(b), [true, false, false, false]);
