@@ -147,11 +147,7 @@ pub fn step<M: Material>(
         return (f64::INFINITY, Event::Failed);
     }
 
-    // Hourglass resultants R_a of the four modes, then the nodal forces
-    //   f_I = -sigma_eff . dV/dx_I - sum_a R_a gamma_aI,  sigma_eff = s - (p + q) I,
-    // with gamma_aI = Gamma_aI - (h_a . dV/dx_I) / V (`ModeShapes`) split so that the
-    // gradient part joins the stress: f_I = -(sigma_eff - M) . dV/dx_I - sum_a R_a Gamma_aI,
-    // M = sum_a R_a (x) h_a / V.
+    // Hourglass resultants R_a of the four modes, then the nodal forces (`nodal_forces`).
     let hourglass_energy = st.hourglass_energy;
     let shapes = ModeShapes::new(x, v, &l);
     let (resultants, fibre_tension) = hourglass(mat, p, &shapes, &jac, vol, rho, c, dt, spin, st);
