@@ -364,10 +364,10 @@ impl<T: Real> ModeShapes<T> {
     pub fn new(x: &[[T; 3]; 8], v: &[[T; 3]; 8], l: &[[T; 3]; 3]) -> Self {
         let h = hex8::gamma_sums(x);
         let v_gamma = hex8::gamma_sums(v);
-        let rate = array(|mode| {
-            let lh: [T; 3] = array(|i| hex8::dot(l[i], h[mode]));
-            hex8::sub(v_gamma[mode], lh)
-        });
+        let mut rate = v_gamma;
+        for (rate, h) in rate.iter_mut().zip(&h) {
+            *rate = hex8::sub(*rate, [hex8::dot(l[0], *h), hex8::dot(l[1], *h), hex8::dot(l[2], *h)]);
+        }
         ModeShapes { h, rate }
     }
 }

@@ -119,52 +119,71 @@ fn chunk_pass<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> PassSum
     let PassInput { mat, kernel: (kernel, zeta_inertia), water, mesh, x, v, dt, lanes } = *input;
     let ((((els, fs), bs), evs), ns) = chunk.out;
     let four = if lanes { mat.four_lanes() } else { None };
-    let gather = |e: usize, field: &[Vec3]| -> [Vec3; 8] { std::array::from_fn(|k| field[mesh.hexes[e][k] as usize]) };
-    let one = |e: usize, st: &mut ElementState, f: &mut [Vec3; 8]| element::step(mat, &kernel, zeta_inertia, &gather(e, x), &gather(e, v), dt, st, f);
     let mut sum = PassSummary::default();
     let n = els.len();
     let mut i = 0;
+    // Plain code, no closures: the compiler does not always inline them, and then builds them
+    // without the AVX2 of `chunk_pass_avx2`.
     while i < n {
         let e = chunk.first + i;
-        let quad = four.filter(|_| i + LANES <= n && els[i..i + LANES].iter().all(|st| element_lanes::eligible(&kernel, st)));
+        let mut quad = None;
+        if let Some(ice) = four {
+            if i + LANES <= n && els[i..i + LANES].iter().all(|st| element_lanes::eligible(&kernel, st)) {
+                quad = Some(ice);
+            }
+        }
         let Some(ice) = quad else {
-            let step = one(e, &mut els[i], &mut fs[i]);
+            let xe = node_values(mesh, e, x);
+            let step = element::step(mat, &kernel, zeta_inertia, &xe, &node_values(mesh, e, v), dt, &mut els[i], &mut fs[i]);
             sum.tally(e, &els[i], step, (&mut evs[i], &mut ns[i]));
-            bs[i] = buoyancy(water, &gather(e, x), &els[i]);
+            bs[i] = buoyancy(water, &xe, &els[i]);
             i += 1;
             continue;
         };
         let hexes: [&[u32; 8]; LANES] = array(|l| &mesh.hexes[e + l]);
-        let nodes = |field: &[Vec3]| {
-            let mut out = [[Lanes::splat(0.0); 3]; 8];
-            for (k, node) in out.iter_mut().enumerate() {
-                for l in 0..LANES {
-                    let p = field[hexes[l][k] as usize];
-                    for c in 0..3 {
-                        node[c].0[l] = p[c];
-                    }
-                }
-            }
-            out
-        };
         let mut states = LaneState::gather(array(|l| &els[i + l]));
-        let out = element_lanes::step(ice, &kernel, zeta_inertia, &nodes(x), &nodes(v), dt, &mut states);
+        let out = element_lanes::step(ice, &kernel, zeta_inertia, &lane_values(&hexes, x), &lane_values(&hexes, v), dt, &mut states);
         for l in 0..LANES {
             let j = i + l;
+            let xe = node_values(mesh, e + l, x);
             let step = if out.regular[l] {
                 sum.four_lane += 1;
                 states.scatter(l, &mut els[j]);
                 fs[j] = element_lanes::lane_force(&out.force, l);
                 (out.dt_element.0[l], Event::None)
             } else {
-                one(e + l, &mut els[j], &mut fs[j])
+                element::step(mat, &kernel, zeta_inertia, &xe, &node_values(mesh, e + l, v), dt, &mut els[j], &mut fs[j])
             };
             sum.tally(e + l, &els[j], step, (&mut evs[j], &mut ns[j]));
-            bs[j] = buoyancy(water, &gather(e + l, x), &els[j]);
+            bs[j] = buoyancy(water, &xe, &els[j]);
         }
         i += LANES;
     }
     sum
+}
+
+/// A nodal field at element `e`'s 8 nodes.
+#[inline(always)]
+fn node_values(mesh: &crate::fe::mesh::Mesh, e: usize, field: &[Vec3]) -> [Vec3; 8] {
+    let hex = &mesh.hexes[e];
+    let mut out = [[0.0; 3]; 8];
+    for (o, &n) in out.iter_mut().zip(hex) {
+        *o = field[n as usize];
+    }
+    out
+}
+
+/// A nodal field at the 8 nodes of four elements, one element a lane.
+#[inline(always)]
+fn lane_values(hexes: &[&[u32; 8]; LANES], field: &[Vec3]) -> [[Lanes; 3]; 8] {
+    let mut out = [[Lanes::splat(0.0); 3]; 8];
+    for (k, node) in out.iter_mut().enumerate() {
+        let p = [field[hexes[0][k] as usize], field[hexes[1][k] as usize], field[hexes[2][k] as usize], field[hexes[3][k] as usize]];
+        for (c, lanes) in node.iter_mut().enumerate() {
+            *lanes = Lanes([p[0][c], p[1][c], p[2][c], p[3][c]]);
+        }
+    }
+    out
 }
 
 /// An eroded element's mass stays on its nodes (LS-DYNA erosion), and so does its buoyancy:
