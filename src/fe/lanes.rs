@@ -102,8 +102,8 @@ impl Lanes {
     #[inline(always)]
     pub fn lt(self, other: Self) -> Mask {
         let mut m = [false; LANES];
-        for i in 0..LANES {
-            m[i] = self.0[i] < other.0[i];
+        for (m, (a, b)) in m.iter_mut().zip(self.0.iter().zip(other.0)) {
+            *m = *a < b;
         }
         m
     }
@@ -111,9 +111,9 @@ impl Lanes {
     #[inline(always)]
     pub fn select(mask: Mask, a: Self, b: Self) -> Self {
         let mut r = b.0;
-        for i in 0..LANES {
-            if mask[i] {
-                r[i] = a.0[i];
+        for (r, (m, a)) in r.iter_mut().zip(mask.iter().zip(a.0)) {
+            if *m {
+                *r = a;
             }
         }
         Lanes(r)
