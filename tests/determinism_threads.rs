@@ -14,6 +14,8 @@
 //! Run time 1.5 s for the six runs. The small block again with the thickness stretch's inertia
 //! raised 8 times (`fe::thickness_inertia`, whose edge groups are solved in chunks of groups and
 //! whose kinetic energy is summed in fixed chunks): here the groups are the block's columns.
+//! The large block with that inertia under the physical hourglass form, whose intact bricks go
+//! four at a time through `fe::element_lanes` and the yielded or failed ones one by one.
 //!
 //! Reference: the 1-thread run. Tolerance: none. Positions, velocities, accelerations, time,
 //! dt, energies, reactions and every field of every element state are compared with
@@ -28,8 +30,8 @@ use shipice::fe::solver::Simulation;
 const STEPS: usize = 300;
 
 /// An n x n x 4 block of 0.1 m bricks, punched over its central 40 % x 40 %, with the factor
-/// `thickness_inertia` on the bricks' zeta stretch.
-fn model(n: usize, thickness_inertia: f64) -> Model {
+/// `thickness_inertia` on the bricks' zeta stretch and the hourglass form `hourglass`.
+fn model(n: usize, thickness_inertia: f64, hourglass: HourglassForm) -> Model {
     let w = 0.1 * n as f64;
     let mesh = mesh::block([0.0; 3], [w, w, 0.4], [n, n, 4]).unwrap();
     let bottom = mesh.nodes_where(|p| p[2] < 1e-9);
@@ -39,7 +41,7 @@ fn model(n: usize, thickness_inertia: f64) -> Model {
         mesh,
         material: MaterialModel::ElasticPlasticFailure(ElasticPlasticFailure::seed_002_ice()),
         density: 910.0,
-        kernel: KernelParams { hourglass: HourglassForm::Stiffness, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
+        kernel: KernelParams { hourglass, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
         time_step_scale: 0.9,
         time_step_growth: shipice::fe::model::TIME_STEP_GROWTH,
         thickness_inertia,
@@ -55,8 +57,8 @@ fn model(n: usize, thickness_inertia: f64) -> Model {
     }
 }
 
-fn run(n: usize, threads: usize, thickness_inertia: f64) -> Simulation {
-    let mut sim = Simulation::new(model(n, thickness_inertia), threads).unwrap();
+fn run(n: usize, threads: usize, thickness_inertia: f64, hourglass: HourglassForm) -> Simulation {
+    let mut sim = Simulation::new(model(n, thickness_inertia, hourglass), threads).unwrap();
     // Erosion removes energy from the balance by design; the watchdog is not under test.
     sim.watchdog.max_energy_error = f64::INFINITY;
     for _ in 0..STEPS {
@@ -82,17 +84,19 @@ fn one_two_and_three_threads_give_bit_identical_states() {
     // 10 x 10 x 4: 400 elements, two element chunks. 32 x 32 x 4: 4096 elements and 5445 nodes,
     // so the node passes (chunks of 4096 nodes) are split as well.
     for n in [10, 32] {
-        compare(n, 1.0);
+        compare(n, 1.0, HourglassForm::Stiffness);
     }
-    compare(10, 8.0);
+    compare(10, 8.0, HourglassForm::Stiffness);
+    // The physical form: intact bricks four at a time (`fe::element_lanes`), the rest one by one.
+    compare(32, 8.0, HourglassForm::Physical);
 }
 
-fn compare(n: usize, thickness_inertia: f64) {
+fn compare(n: usize, thickness_inertia: f64, hourglass: HourglassForm) {
     let t0 = std::time::Instant::now();
-    let reference = run(n, 1, thickness_inertia);
+    let reference = run(n, 1, thickness_inertia, hourglass);
     let yielded = reference.elements.iter().filter(|e| e.mp.plastic_strain > 0.0).count();
     println!(
-        "{n} x {n} x 4, thickness inertia {thickness_inertia}, 1 thread: t = {:.4e} s, {} steps, {yielded} elements yielded, {} eroded, energy {:?} ({:.2} s)",
+        "{n} x {n} x 4, thickness inertia {thickness_inertia}, {hourglass:?}, 1 thread: t = {:.4e} s, {} steps, {yielded} elements yielded, {} eroded, energy {:?} ({:.2} s)",
         reference.time,
         reference.steps,
         reference.eroded_count,
@@ -102,7 +106,7 @@ fn compare(n: usize, thickness_inertia: f64) {
     assert!(yielded > 10, "the block must yield: {yielded}");
     assert!(reference.eroded_count > 0, "the block must erode");
     for threads in [2, 3] {
-        let sim = run(n, threads, thickness_inertia);
+        let sim = run(n, threads, thickness_inertia, hourglass);
         assert_eq!(sim.steps, reference.steps);
         assert_eq!(sim.time.to_bits(), reference.time.to_bits(), "{threads} threads: time");
         assert_eq!(sim.dt.to_bits(), reference.dt.to_bits(), "{threads} threads: dt");
