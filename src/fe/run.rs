@@ -310,6 +310,7 @@ fn summary(
         "dt_initial_s": sim.dt_initial,
         "dt_final_s": sim.dt,
         "element_cycles_per_s": sim.steps as f64 * sim.elements.len() as f64 / wall.max(1e-9),
+        "four_lane_share": sim.timing.four_lane_steps as f64 / sim.timing.brick_steps.max(1) as f64,
         "frames": rec.n_frames(),
         "time_share": {
             "steps_s": sim.timing.steps_s,

@@ -71,6 +71,9 @@ pub struct Timing {
     pub self_contact_s: f64,
     /// The solve of the sheet's thickness inertia (`fe::thickness_inertia`).
     pub thickness_inertia_s: f64,
+    /// Steps of live bricks, and those of them the four-lane kernel gave (`fe::element_lanes`).
+    pub brick_steps: u64,
+    pub four_lane_steps: u64,
 }
 
 /// Limits of the numerical watchdog.
@@ -470,6 +473,8 @@ impl Simulation {
         let started = Instant::now();
         let pass = self.element_pass(dt);
         self.timing.elements_s += started.elapsed().as_secs_f64();
+        self.timing.brick_steps += pass.live as u64;
+        self.timing.four_lane_steps += pass.four_lane as u64;
         let (dt_min, dt_element, inverted, failed) = (pass.dt_min, pass.dt_element, pass.inverted, pass.failed);
         self.energy.internal = pass.internal;
         self.energy.hourglass = pass.hourglass;
