@@ -137,7 +137,7 @@ pub fn step<M: Material>(
     let rho = st.mass * inv_v;
     let c = (mat.wave_modulus(&st.mp) / rho).sqrt();
     let jac = hex8::centre_jacobian(x);
-    let (q, dt_element) = viscosity_and_step(p, mat.step_lame(&st.mp), zeta_inertia, x, &jac, vol, rho, c, &d);
+    let (q, dt_element) = viscosity_and_step(p, mat.step_lame(&st.mp), zeta_inertia, x, hex8::edge_lengths(&jac), vol, rho, c, &d);
     let power = StressPower { s_old, p_old, q_old: st.viscous_pressure, vol_old: st.volume };
     st.internal_energy += power.work(&st.mp.deviator, st.mp.pressure, q, vol, &de);
     st.volume = vol;
@@ -215,7 +215,8 @@ pub(crate) fn deformation<T: Real>(v: &[[T; 3]; 8], grad: &[[T; 3]; 8], inv_v: T
 ///   q = rho L_e Q_s (-tr D),  Q_s = Q2 c + Q1^2 L_e (-tr D)  for tr D < 0,
 ///   dt_e = min(L_e / (Q_s + sqrt(Q_s^2 + c_n^2)), L_e / c_s)
 /// with the free brick's speeds c_n of its normal strains and c_s of its shear
-/// (`free_brick_speed`: the bulk viscosity damps the first only). Returns (q, dt_e).
+/// (`free_brick_speed` of the edge lengths `edges`: the bulk viscosity damps the first only).
+/// Returns (q, dt_e).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn viscosity_and_step<T: Real>(
@@ -223,7 +224,7 @@ pub(crate) fn viscosity_and_step<T: Real>(
     lame: (f64, f64),
     zeta_inertia: f64,
     x: &[[T; 3]; 8],
-    jac: &[[T; 3]; 3],
+    edges: [T; 3],
     vol: T,
     rho: T,
     c: T,
@@ -235,7 +236,7 @@ pub(crate) fn viscosity_and_step<T: Real>(
     let q_speed = T::splat(p.q_linear) * c + T::splat(p.q_quadratic) * T::splat(p.q_quadratic) * length * (-tr_d);
     let q = rho * length * q_speed * (-tr_d);
     let (q, q_speed) = (T::select_lt(tr_d, zero, q, zero), T::select_lt(tr_d, zero, q_speed, zero));
-    let (c_normal, c_shear) = free_brick_speed(lame, rho, hex8::edge_lengths(jac), zeta_inertia);
+    let (c_normal, c_shear) = free_brick_speed(lame, rho, edges, zeta_inertia);
     let dt_element = (length / (q_speed + (q_speed * q_speed + c_normal * c_normal).sqrt())).min(length / c_shear);
     (q, dt_element)
 }

@@ -115,7 +115,8 @@ pub fn step(mat: &ElasticPlasticFailure, p: &KernelParams, zeta_inertia: f64, x:
     let rho = st.mass * inv_v;
     let c = (Lanes::splat(mat.wave_modulus(&intact)) / rho).sqrt();
     let jac = hex8::centre_jacobian(x);
-    let (q, dt_element) = element::viscosity_and_step(p, mat.step_lame(&intact), zeta_inertia, x, &jac, vol, rho, c, &d);
+    let (frame, a) = element::co_rotational_frame(&jac);
+    let (q, dt_element) = element::viscosity_and_step(p, mat.step_lame(&intact), zeta_inertia, x, a, vol, rho, c, &d);
     let power = StressPower { s_old, p_old, q_old: st.viscous_pressure, vol_old: st.volume };
     st.internal_energy = st.internal_energy + power.work(&st.deviator, st.pressure, q, vol, &de);
     st.volume = vol;
@@ -123,7 +124,6 @@ pub fn step(mat: &ElasticPlasticFailure, p: &KernelParams, zeta_inertia: f64, x:
 
     // The physical hourglass form of an intact brick (`element::physical_hourglass`).
     let shapes = ModeShapes::new(x, v, &l);
-    let (frame, a) = element::co_rotational_frame(&jac);
     let g = mat.shear_modulus();
     let e_plate = element::plate_modulus(mat.bulk_modulus(), g);
     let stiffness = element::physical_stiffness(e_plate, g, vol, a);
