@@ -12,10 +12,16 @@ use crate::fe::hex8;
 use crate::fe::lanes::{array, Lanes, Mask, Real, LANES};
 use crate::fe::material::{largest_eigenvalue_bound, ElasticPlasticFailure, Material, MaterialPoint};
 
+/// Whether the four-lane kernel can advance bricks of this kernel at all (the physical form).
+#[inline(always)]
+pub fn applies(p: &KernelParams) -> bool {
+    p.hourglass == HourglassForm::Physical
+}
+
 /// Whether the four-lane kernel can advance this brick (it may still hand it back).
 #[inline(always)]
-pub fn eligible(p: &KernelParams, st: &ElementState) -> bool {
-    p.hourglass == HourglassForm::Physical && st.alive && !st.mp.failed && !st.mp.cracked()
+pub fn eligible(st: &ElementState) -> bool {
+    st.alive && !st.mp.failed && !st.mp.cracked()
 }
 
 /// The fields of four element states that the step reads or writes, one brick a lane.
@@ -97,7 +103,7 @@ pub fn lane_force(force: &[[Lanes; 3]; 8], i: usize) -> [hex8::Vec3; 8] {
     array(|k| array(|c| force[k][c].0[i]))
 }
 
-/// Advances four eligible bricks (`eligible`) by `dt`: `element::step` lane by lane for the
+/// Advances four eligible bricks (`applies`, `eligible`) by `dt`: `element::step` lane by lane for the
 /// physical hourglass form and *MAT_013 ice. `st` holds the new states of the regular lanes.
 #[inline(always)]
 pub fn step(mat: &ElasticPlasticFailure, p: &KernelParams, zeta_inertia: f64, x: &[[Lanes; 3]; 8], v: &[[Lanes; 3]; 8], dt: f64, st: &mut LaneState) -> LaneStep {

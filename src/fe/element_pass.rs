@@ -111,14 +111,14 @@ fn chunk_pass_avx2<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> Pa
 }
 
 /// One chunk of the pass in element order. Four eligible bricks in a row
-/// (`element_lanes::eligible`) are advanced together by `element_lanes::step`; a lane it hands
+/// (`element_lanes::applies`, `eligible`) are advanced together by `element_lanes::step`; a lane it hands
 /// back, and every other brick, by `element::step`. Both give the same bits, so the grouping
 /// (which depends on the chunk's start only) does not show in the results.
 #[inline(always)]
 fn chunk_pass<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> PassSummary {
     let PassInput { mat, kernel: (kernel, zeta_inertia), water, mesh, x, v, dt, lanes } = *input;
     let ((((els, fs), bs), evs), ns) = chunk.out;
-    let four = if lanes { mat.four_lanes() } else { None };
+    let four = if lanes && element_lanes::applies(&kernel) { mat.four_lanes() } else { None };
     let mut sum = PassSummary::default();
     let n = els.len();
     let mut i = 0;
@@ -128,7 +128,7 @@ fn chunk_pass<M: Material>(input: &PassInput<M>, chunk: ElementChunk) -> PassSum
         let e = chunk.first + i;
         let mut quad = None;
         if let Some(ice) = four {
-            if i + LANES <= n && els[i..i + LANES].iter().all(|st| element_lanes::eligible(&kernel, st)) {
+            if i + LANES <= n && els[i..i + LANES].iter().all(element_lanes::eligible) {
                 quad = Some(ice);
             }
         }
