@@ -181,6 +181,14 @@ fn resume_of_the_plate_case_with_cohesive_cracks_reproduces_results_h5() {
     assert!(dissipated > 0.0, "no fracture energy dissipated: {dissipated}");
 }
 
+/// The same with the release at the crack speed (`fe::crack_release`): the holds of the faces
+/// still releasing go through the checkpoint with the opened faces' opening times.
+#[test]
+fn resume_of_the_plate_case_with_cracks_released_at_the_crack_speed_reproduces_results_h5() {
+    let args = [PLATE, "--set", "run.end_time=0.1", "--set", "fe.material.tensile_failure=separate", "--set", "ice.crack_speed=20"];
+    resume_reproduces_the_run("plate_release", &args, "0.06");
+}
+
 #[test]
 fn resume_of_the_cone_case_with_contact_and_erosion_reproduces_results_h5() {
     let sets: Vec<String> = cone_sets().into_iter().flat_map(|s| ["--set".to_string(), s]).collect();

@@ -43,9 +43,13 @@
 //! 0.97 q_f is 1.8 % and 0.8 % above the beam's. The initiation is the same on both meshes to
 //! 0.03 %. What follows it is not: the release of the first crack sends bending waves along
 //! the strip, which open further faces, 13 on 11 lines with 2 layers and 37 on 16 lines with 4
-//! (some of them horizontal, between layers). The discrete crack has no fracture energy to
-//! take up the released elastic energy; nothing here asserts on that part.
+//! (some of them horizontal, between layers). Beam theory says why: a floating beam that
+//! breaks at its moment peak and drops the moment at once reaches 1.53 M_f elsewhere
+//! (validation/uikku_level_ice/beam_release.py). Released over the time a crack takes to cross
+//! a face (`ice.crack_speed`, `fe::crack_release`) the same strips break once, through the
+//! thickness at the peak, on both meshes: `check_release` below asserts that.
 
+use shipice::fe::crack_release::CrackRelease;
 use shipice::fe::element::{HourglassForm, KernelParams};
 use shipice::fe::material::{ElasticPlasticFailure, TensileResponse};
 use shipice::fe::mesh;
@@ -145,7 +149,7 @@ struct Outcome {
     energy_error: f64,
 }
 
-fn run(layers: usize, q: f64) -> Outcome {
+fn run(layers: usize, q: f64, crack_speed: Option<f64>) -> Outcome {
     let m = model(layers, q);
     let coords = m.mesh.coords.clone();
     let hexes0 = m.mesh.hexes.clone();
@@ -154,6 +158,7 @@ fn run(layers: usize, q: f64) -> Outcome {
     // The through-thickness settling of the first steps (hertz_floating_plate.rs) and a
     // release transient of a few % of this small plate's energy (cantilever_discrete_crack.rs).
     sim.watchdog.max_energy_error = 0.5;
+    sim.crack_release = crack_speed.map(|crack_speed| CrackRelease { crack_speed });
     let mut first_opening = None;
     while sim.time < END {
         sim.step().unwrap();
@@ -179,7 +184,7 @@ fn check_mesh(layers: usize) {
     let a = H / layers as f64;
     let q_f = breaking_load();
     let x_m = peak_station();
-    let below = run(layers, 0.97 * q_f);
+    let below = run(layers, 0.97 * q_f, None);
     let w_beam = 2.0 * 0.97 * q_f * beta() / k();
     println!(
         "{layers} layers, 0.97 q_f = {:.1} N/m: edge deflection {:.4e} m (beam {w_beam:.4e}), opened {:?}",
@@ -190,7 +195,7 @@ fn check_mesh(layers: usize) {
     assert!(below.opened.is_empty(), "{layers} layers: opened below the breaking load: {:?}", below.opened);
     assert!((below.edge_deflection / w_beam - 1.0).abs() < 0.03, "{layers} layers: edge deflection {} vs beam {w_beam}", below.edge_deflection);
 
-    let above = run(layers, 1.04 * q_f);
+    let above = run(layers, 1.04 * q_f, None);
     let mut lines: Vec<f64> = above.opened.iter().map(|&(x, _)| x).collect();
     lines.sort_by(f64::total_cmp);
     lines.dedup();
@@ -210,6 +215,44 @@ fn check_mesh(layers: usize) {
     let through: usize = above.opened.iter().filter(|&&(x, _)| (x - x_first).abs() < 1e-9).count();
     assert_eq!(through, layers, "{layers} layers: the crack at x = {x_first} is not through the thickness: {:?}", above.opened);
     assert!(above.edge_piece_free, "{layers} layers: the edge piece still shares nodes with the strip");
+}
+
+/// The strip of `check_mesh` at 1.04 q_f, its opened faces releasing their load over the time
+/// a crack of `crack_speed` takes to cross them (`fe::crack_release`): beam theory says a
+/// release over some 50 ms overloads no other section (validation/uikku_level_ice/
+/// beam_release.py: 1.00 M_f at most, against 1.53 M_f released at once), so the strip breaks
+/// once. Asserted: every face that opens lies within one brick plus 0.05 l of x_m (the crack
+/// band of the brick column at the peak: its two faces reach sigma_f one step apart on the
+/// moment's plateau), a line of faces opens through the thickness, and the edge piece comes
+/// free. Measured (session 24): with 20 m/s (Gagnon, Williams & Sinha 1999 measured 3.6-20.5
+/// m/s on average in sea-ice beams, at most 30-62 m/s) 4 faces on the lines x = 8.5 and
+/// 9.0 m with h/2 bricks, 8 on x = 8.5 and 8.75 m with h/4; the same two lines at 3.6, 10 and
+/// 62 m/s. Released at once (`check_mesh`) the same strips open 14 faces on 11 lines and 28 on
+/// 12, the farthest 6.6 and 6.4 m from x_m.
+fn check_release(layers: usize, crack_speed: f64) {
+    let a = H / layers as f64;
+    let x_m = peak_station();
+    let out = run(layers, 1.04 * breaking_load(), Some(crack_speed));
+    let mut lines: Vec<f64> = out.opened.iter().map(|&(x, _)| x).collect();
+    lines.sort_by(f64::total_cmp);
+    lines.dedup();
+    println!("{layers} layers, crack speed {crack_speed} m/s: {} faces opened on the lines x = {lines:?} (x_m = {x_m:.3} m), edge piece free {}, energy error {:.2e}", out.opened.len(), out.edge_piece_free, out.energy_error);
+    for &(x, z) in &out.opened {
+        assert!((x - x_m).abs() <= a + 0.05 * l(), "{layers} layers: a face opened at x = {x}, z = {z}, away from the peak at {x_m}: {:?}", out.opened);
+    }
+    let through = lines.iter().any(|&line| out.opened.iter().filter(|&&(x, _)| (x - line).abs() < 1e-9).count() == layers);
+    assert!(through, "{layers} layers: no crack through the thickness: {:?}", out.opened);
+    assert!(out.edge_piece_free, "{layers} layers: the edge piece still shares nodes with the strip");
+}
+
+#[test]
+fn floating_strip_released_at_the_crack_speed_breaks_once_with_half_thickness_bricks() {
+    check_release(2, 20.0);
+}
+
+#[test]
+fn floating_strip_released_at_the_crack_speed_breaks_once_with_quarter_thickness_bricks() {
+    check_release(4, 20.0);
 }
 
 #[test]

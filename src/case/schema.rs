@@ -55,6 +55,9 @@ pub struct Ice {
     /// Fracture energy G_f of the FE ice's discrete cracks, J/m^2 (`fe::cohesive`; 0: an
     /// opened face carries no tension).
     pub fracture_energy: f64,
+    /// Speed at which a crack crosses an opened face of the FE ice, m/s (`fe::crack_release`;
+    /// 0: the face drops its load at once).
+    pub crack_speed: f64,
 }
 
 impl Default for Ice {
@@ -68,6 +71,7 @@ impl Default for Ice {
             poisson_ratio: 0.3,
             friction: 0.1,
             fracture_energy: 0.0,
+            crack_speed: 0.0,
         }
     }
 }

@@ -74,6 +74,8 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("ice.friction", ice.friction, Ge(0.0), Le(1.0), ""),
         // Sea ice: K_IC^2 / E' of a few to some 20 J/m^2 (fe::cohesive); kJ/m^2 is a unit slip.
         ("ice.fracture_energy", ice.fracture_energy, Ge(0.0), Le(1000.0), "J/m^2"),
+        // Sea ice: 3.6-62 m/s measured (fe::crack_release); above the shear wave speed is a slip.
+        ("ice.crack_speed", ice.crack_speed, Ge(0.0), Le(2000.0), "m/s"),
         ("ship.speed", ship.speed, Ge(0.0), Le(20.0), "m/s"),
         (
             "channel.width_ratio",

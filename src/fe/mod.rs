@@ -2,6 +2,7 @@
 pub mod checkpoint;
 pub mod cohesive;
 pub mod contact;
+pub mod crack_release;
 pub mod element;
 pub mod element_lanes;
 pub mod element_pass;

@@ -143,6 +143,7 @@ fn build(loaded: &LoadedCase) -> Result<Simulation, RunError> {
     sim.crack_in_rigid_contact = case.fe.material.crack_in_rigid_contact;
     sim.crack_between_layers = case.fe.material.crack_between_layers;
     sim.crack_cohesion = scenario::crack_cohesion(case);
+    sim.crack_release = scenario::crack_release(case);
     Ok(sim)
 }
 

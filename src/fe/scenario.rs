@@ -25,6 +25,7 @@ use crate::fe::mesh::{block, block_on_lines, uniform_lines, voxel_cone, Mesh, Me
 use crate::fe::hex8::Vec3;
 use crate::fe::rigid::RigidBody;
 use crate::fe::cohesive::CohesiveLaw;
+use crate::fe::crack_release::CrackRelease;
 use crate::fe::self_contact::SelfContactParams;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
 use crate::fe::water::Water;
@@ -75,6 +76,13 @@ pub fn tensile_strength(case: &Case) -> f64 {
 pub fn crack_cohesion(case: &Case) -> Option<CohesiveLaw> {
     let g = case.ice.fracture_energy;
     (case.fe.material.tensile_failure == TensileFailure::Separate && g > 0.0).then_some(CohesiveLaw { strength: case.ice.flexural_strength, fracture_energy: g })
+}
+
+/// The release of an opened face at `ice.crack_speed` (`fe::crack_release`); none without
+/// discrete cracks or at zero speed (the face drops its load at once).
+pub fn crack_release(case: &Case) -> Option<CrackRelease> {
+    let v = case.ice.crack_speed;
+    (case.fe.material.tensile_failure == TensileFailure::Separate && v > 0.0).then_some(CrackRelease { crack_speed: v })
 }
 
 pub fn kernel(case: &Case) -> KernelParams {

@@ -35,6 +35,7 @@
 use std::collections::BTreeSet;
 
 use crate::fe::cohesive::{CohesiveCorner, CohesiveLaw};
+use crate::fe::crack_release::Hold;
 use crate::fe::contact::{pushing_depth, Revealed};
 use crate::fe::hex8::{self, Vec3};
 use crate::fe::mesh::{Face, HEX_FACES, NO_ELEMENT};
@@ -53,6 +54,9 @@ pub struct Separation {
     pub parents: Vec<u32>,
     /// The opened faces in the order they opened, with their corners in both bricks.
     pub faces: Vec<OpenedFace>,
+    /// The loads the copies of young faces still carry over (`crack_release`).
+    #[serde(default)]
+    pub holds: Vec<Hold>,
 }
 
 /// A face opened between two bricks: corner i is local node `corners[0][i]` of `elements[0]`
@@ -66,6 +70,9 @@ pub struct OpenedFace {
     pub closing: [Option<Revealed>; 4],
     /// Cohesive state of each corner (`cohesive`).
     pub cohesion: [CohesiveCorner; 4],
+    /// Time the face opened, s (`crack_release`).
+    #[serde(default)]
+    pub opened_at: f64,
 }
 
 impl OpenedFace {
@@ -81,6 +88,7 @@ impl OpenedFace {
             corners: [local.map(|k| k as u8), in_b],
             closing: [None; 4],
             cohesion: [CohesiveCorner::default(); 4],
+            opened_at: 0.0,
         })
     }
 }

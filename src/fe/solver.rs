@@ -13,6 +13,7 @@ use rayon::prelude::*;
 
 use crate::fe::cohesive::CohesiveLaw;
 use crate::fe::contact::{self, Clearance, ContactInput, Revealed, RigidContact};
+use crate::fe::crack_release::CrackRelease;
 use crate::fe::element::ElementState;
 use crate::fe::element_pass::{element_loop, PassSummary, EVENT_FAILED, EVENT_NONE, EVENT_TENSION};
 use crate::fe::energy::Energies;
@@ -163,6 +164,9 @@ pub struct Simulation {
     /// With discrete cracks: the cohesive law of the opened faces' split corners
     /// (`ice.fracture_energy`; None: an opened face carries no tension).
     pub crack_cohesion: Option<CohesiveLaw>,
+    /// With discrete cracks: the release of an opened face over the time a crack crosses it
+    /// (`ice.crack_speed`; None: at once).
+    pub crack_release: Option<CrackRelease>,
     /// Raw work accumulators: all external forces on the ice (contact included), contact
     /// forces on the ice, and the drivers of the rigid bodies.
     pub(crate) work_on_ice: f64,
@@ -276,6 +280,7 @@ impl Simulation {
             crack_in_rigid_contact: false,
             crack_between_layers: false,
             crack_cohesion: None,
+            crack_release: None,
             work_on_ice: 0.0,
             work_contact_on_ice: 0.0,
             work_drivers: 0.0,
@@ -545,6 +550,7 @@ impl Simulation {
         }
         let started = Instant::now();
         self.contact_forces(dt);
+        self.release_holds(t);
         self.timing.contact_s += started.elapsed().as_secs_f64();
         // Accelerations; on prescribed components the support supplies the reaction, which
         // counts as an external force.
@@ -684,6 +690,26 @@ impl Simulation {
         self.timing.self_contact_s += started.elapsed().as_secs_f64();
     }
 
+    /// The holds of the faces still releasing (`crack_release`), from the total force so far;
+    /// they count as contact forces, as the closure springs do.
+    fn release_holds(&mut self, time: f64) {
+        let Some(release) = self.crack_release else { return };
+        if self.separation.faces.is_empty() {
+            return;
+        }
+        let elements = &self.elements;
+        let alive = |e: u32| elements[e as usize].alive;
+        let (f_int, f_ext) = (&self.f_int, &self.f_ext);
+        let total = |n: usize| hex8::add(f_int[n], f_ext[n]);
+        let sep = &mut self.separation;
+        let holds = release.holds(&sep.faces, &mut sep.holds, &self.model.mesh.hexes, alive, &self.x, &self.mass, total, time);
+        for (n, f) in holds {
+            let n = n as usize;
+            self.f_contact[n] = hex8::add(self.f_contact[n], f);
+            self.f_ext[n] = hex8::add(self.f_ext[n], f);
+        }
+    }
+
     /// Self-contact forces: node and face nodes get equal and opposite forces; they count as
     /// contact forces on the ice (the contact energy is their negative work).
     fn ice_ice_contact(&mut self, dt: f64) {
@@ -785,7 +811,8 @@ impl Simulation {
             let pair = pair.filter(|&(a, b)| self.crack_in_rigid_contact || !(pressed(a) || pressed(b)));
             if let Some(pair) = pair {
                 self.separation.opened.insert(pair);
-                self.separation.faces.extend(separation::OpenedFace::between(pair.0, pair.1, hexes));
+                let opened_at = self.time;
+                self.separation.faces.extend(separation::OpenedFace::between(pair.0, pair.1, hexes).map(|face| separation::OpenedFace { opened_at, ..face }));
                 opened_now.push(pair);
             }
         }
