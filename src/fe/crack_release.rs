@@ -48,11 +48,11 @@ impl CrackRelease {
     /// The hold forces at time `time` on the copies of split corners whose faces are still
     /// releasing, as (node, force) in node order, updating `holds`: a cluster of copies joined
     /// by young faces that has a copy without a hold (new, or split again) gets the ties R_i of
-    /// this step's total forces `force`, to be shed linearly over the release time of its
-    /// youngest face; a hold past its time is dropped.
+    /// this step's total forces `force`, to be shed linearly over the longest release time of
+    /// its young faces; a hold past its time is dropped.
     #[allow(clippy::too_many_arguments)]
     pub fn holds(&self, faces: &[OpenedFace], holds: &mut Vec<Hold>, hexes: &[[u32; 8]], alive: impl Fn(u32) -> bool, x: &[Vec3], mass: &[f64], force: impl Fn(usize) -> Vec3, time: f64) -> Vec<(u32, Vec3)> {
-        // Clusters of copies: (members, release time of the youngest face).
+        // Clusters of copies: (members, the longest release time of their young faces).
         let mut clusters: Vec<(Vec<u32>, f64)> = Vec::new();
         for face in faces {
             let [e0, e1] = face.elements;
