@@ -29,6 +29,8 @@
 //! Measured, the floating strip of tests/floating_strip_edge_breaking.rs breaks once, through
 //! its thickness at the moment peak, on two meshes; released at once it opens 11-12 lines.
 
+use std::collections::BTreeSet;
+
 use crate::fe::hex8::{self, Vec3};
 use crate::fe::separation::OpenedFace;
 
@@ -73,8 +75,11 @@ impl CrackRelease {
                 }
             }
         }
+        // The clusters share no copy, so the copies held before this step tell each cluster
+        // whether it is new.
+        let held: BTreeSet<u32> = holds.iter().map(|h| h.node).collect();
         for (members, release) in clusters {
-            if members.iter().all(|&n| holds.iter().any(|h| h.node == n)) {
+            if members.iter().all(|n| held.contains(n)) {
                 continue;
             }
             holds.retain(|h| !members.contains(&h.node));
