@@ -5,8 +5,10 @@ A piece is a set of live bricks joined through shared nodes (after the discrete 
 node, the bricks on the two sides of an opened face no longer share it; docs/fe-model.md,
 "separate"). Per field frame of results.h5 the table gives the number of pieces, the plan area
 of the largest one (the intact sheet, while it holds), and for the others (the broken pieces):
-their count, the median and largest plan area, the median equivalent length sqrt(area), and
-the depth of the deepest piece's centroid. Plan area = piece volume / ice thickness (from the
+their count, the median and largest plan area, the median equivalent length sqrt(area), the
+depth of the deepest piece's centroid, and the area-weighted median: the plan area of the
+piece that holds the broken ice's median square metre (half the broken area lies in pieces at
+least that large; the count median is set by the many smallest pieces). Plan area = piece volume / ice thickness (from the
 case stored in results.h5); a brick's volume is 8 det J at its centre (exact for
 parallelepipeds). Pieces of fewer than --min-bricks bricks (default 1: all) are left out of the
 broken-piece figures but counted.
@@ -55,6 +57,13 @@ def pieces(np, hexes, alive, n_nodes):
     return live, np.array([find(hexes[e][0]) for e in live])
 
 
+def area_weighted_median(np, areas):
+    """The area of the piece holding the median square metre of the pieces `areas`."""
+    a = np.sort(np.asarray(areas, dtype=float))
+    cum = np.cumsum(a)
+    return a[np.searchsorted(cum, 0.5 * cum[-1])]
+
+
 def thickness(f):
     import tomllib
 
@@ -84,9 +93,10 @@ def main():
         names = sorted(f["frames"].keys())[:: args.every]
         print(
             "| time (s) | live bricks | pieces | sheet (m^2) | broken pieces | median area (m^2) | "
-            "largest broken (m^2) | median sqrt(area) (m) | deepest centroid z (m) |"
+            "largest broken (m^2) | median sqrt(area) (m) | deepest centroid z (m) | "
+            "area-weighted median (m^2) |"
         )
-        print("|---|---|---|---|---|---|---|---|---|")
+        print("|---|---|---|---|---|---|---|---|---|---|")
         for name in names:
             fr = f["frames"][name]
             x = fr["coordinates"][()]
@@ -106,10 +116,11 @@ def main():
                 a = area[broken]
                 print(
                     f"| {t:g} | {len(live)} | {len(groups)} | {area[sheet]:.0f} | {len(broken)} | "
-                    f"{np.median(a):.2f} | {a.max():.1f} | {np.median(np.sqrt(a)):.2f} | {zc[broken].min():.2f} |"
+                    f"{np.median(a):.2f} | {a.max():.1f} | {np.median(np.sqrt(a)):.2f} | {zc[broken].min():.2f} | "
+                    f"{area_weighted_median(np, a):.2f} |"
                 )
             else:
-                print(f"| {t:g} | {len(live)} | {len(groups)} | {area[sheet]:.0f} | 0 | - | - | - | - |")
+                print(f"| {t:g} | {len(live)} | {len(groups)} | {area[sheet]:.0f} | 0 | - | - | - | - | - |")
 
 
 if __name__ == "__main__":

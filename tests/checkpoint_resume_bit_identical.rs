@@ -189,6 +189,17 @@ fn resume_of_the_plate_case_with_cracks_released_at_the_crack_speed_reproduces_r
     resume_reproduces_the_run("plate_release", &args, "0.06");
 }
 
+/// The same with the nonlocal crack trigger (`fe::nonlocal`, r = 1 m over 0.5 m bricks): its
+/// neighbourhoods are not checkpointed but built again from the reference mesh, which the
+/// split copies keep.
+#[test]
+fn resume_of_the_plate_case_with_the_nonlocal_crack_trigger_reproduces_results_h5() {
+    let args = [PLATE, "--set", "run.end_time=0.1", "--set", "fe.material.tensile_failure=separate", "--set", "fe.material.nonlocal_radius=1.0"];
+    let resumed = resume_reproduces_the_run("plate_nonlocal", &args, "0.06");
+    let opened = resumed["opened_faces"].as_u64().unwrap_or(0);
+    assert!(opened > 0, "no face opened: {resumed}");
+}
+
 #[test]
 fn resume_of_the_cone_case_with_contact_and_erosion_reproduces_results_h5() {
     let sets: Vec<String> = cone_sets().into_iter().flat_map(|s| ["--set".to_string(), s]).collect();

@@ -54,6 +54,7 @@ use shipice::fe::element::{HourglassForm, KernelParams};
 use shipice::fe::material::{ElasticPlasticFailure, TensileResponse};
 use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, NodalLoad, VelocityBc};
+use shipice::fe::nonlocal::NonlocalTrigger;
 use shipice::fe::solver::Simulation;
 use shipice::fe::water::Water;
 
@@ -149,7 +150,7 @@ struct Outcome {
     energy_error: f64,
 }
 
-fn run(layers: usize, q: f64, crack_speed: Option<f64>) -> Outcome {
+fn run(layers: usize, q: f64, crack_speed: Option<f64>, nonlocal_radius: Option<f64>) -> Outcome {
     let m = model(layers, q);
     let coords = m.mesh.coords.clone();
     let hexes0 = m.mesh.hexes.clone();
@@ -159,6 +160,7 @@ fn run(layers: usize, q: f64, crack_speed: Option<f64>) -> Outcome {
     // release transient of a few % of this small plate's energy (cantilever_discrete_crack.rs).
     sim.watchdog.max_energy_error = 0.5;
     sim.crack_release = crack_speed.map(|crack_speed| CrackRelease { crack_speed });
+    sim.crack_trigger = nonlocal_radius.map(NonlocalTrigger::new);
     let mut first_opening = None;
     while sim.time < END {
         sim.step().unwrap();
@@ -180,14 +182,14 @@ fn run(layers: usize, q: f64, crack_speed: Option<f64>) -> Outcome {
     Outcome { edge_deflection, opened, edge_piece_free, first_opening, energy_error: sim.energy.error() }
 }
 
-fn check_mesh(layers: usize) {
+fn check_mesh(layers: usize, nonlocal_radius: Option<f64>) {
     let a = H / layers as f64;
     let q_f = breaking_load();
     let x_m = peak_station();
-    let below = run(layers, 0.97 * q_f, None);
+    let below = run(layers, 0.97 * q_f, None, nonlocal_radius);
     let w_beam = 2.0 * 0.97 * q_f * beta() / k();
     println!(
-        "{layers} layers, 0.97 q_f = {:.1} N/m: edge deflection {:.4e} m (beam {w_beam:.4e}), opened {:?}",
+        "{layers} layers, nonlocal radius {nonlocal_radius:?}, 0.97 q_f = {:.1} N/m: edge deflection {:.4e} m (beam {w_beam:.4e}), opened {:?}",
         0.97 * q_f,
         below.edge_deflection,
         below.opened
@@ -195,12 +197,12 @@ fn check_mesh(layers: usize) {
     assert!(below.opened.is_empty(), "{layers} layers: opened below the breaking load: {:?}", below.opened);
     assert!((below.edge_deflection / w_beam - 1.0).abs() < 0.03, "{layers} layers: edge deflection {} vs beam {w_beam}", below.edge_deflection);
 
-    let above = run(layers, 1.04 * q_f, None);
+    let above = run(layers, 1.04 * q_f, None, nonlocal_radius);
     let mut lines: Vec<f64> = above.opened.iter().map(|&(x, _)| x).collect();
     lines.sort_by(f64::total_cmp);
     lines.dedup();
     println!(
-        "{layers} layers, 1.04 q_f: x_m = {x_m:.3} m, first opening at {:?} s (load reached q_f at {:.3} s), {} faces opened on the lines x = {lines:?}, first {:?}, edge piece free {}, energy error {:.2e}",
+        "{layers} layers, nonlocal radius {nonlocal_radius:?}, 1.04 q_f: x_m = {x_m:.3} m, first opening at {:?} s (load reached q_f at {:.3} s), {} faces opened on the lines x = {lines:?}, first {:?}, edge piece free {}, energy error {:.2e}",
         above.first_opening,
         RAMP / 1.04,
         above.opened.len(),
@@ -232,7 +234,7 @@ fn check_mesh(layers: usize) {
 fn check_release(layers: usize, crack_speed: f64) {
     let a = H / layers as f64;
     let x_m = peak_station();
-    let out = run(layers, 1.04 * breaking_load(), Some(crack_speed));
+    let out = run(layers, 1.04 * breaking_load(), Some(crack_speed), None);
     let mut lines: Vec<f64> = out.opened.iter().map(|&(x, _)| x).collect();
     lines.sort_by(f64::total_cmp);
     lines.dedup();
@@ -257,12 +259,26 @@ fn floating_strip_released_at_the_crack_speed_breaks_once_with_quarter_thickness
 
 #[test]
 fn floating_strip_breaks_at_the_beam_load_with_half_thickness_bricks() {
-    check_mesh(2);
+    check_mesh(2, None);
 }
 
 #[test]
 fn floating_strip_breaks_at_the_beam_load_with_quarter_thickness_bricks() {
-    check_mesh(4);
+    check_mesh(4, None);
+}
+
+/// The nonlocal trigger (`fe::nonlocal`) at r = h, 2 and 4 bricks: the moment peak is smooth
+/// over r (within 0.1 % of M_max over +-0.05 l, and r = l / 8), so its mean is the local
+/// stress and the strip breaks at the beam load, at the peak, as with the local trigger
+/// (the same assertions).
+#[test]
+fn floating_strip_with_the_nonlocal_trigger_breaks_at_the_beam_load_with_half_thickness_bricks() {
+    check_mesh(2, Some(H));
+}
+
+#[test]
+fn floating_strip_with_the_nonlocal_trigger_breaks_at_the_beam_load_with_quarter_thickness_bricks() {
+    check_mesh(4, Some(H));
 }
 
 /// Adds the inclined rigid plate of the bow tests: its outward normal (sin phi, 0, -cos phi)

@@ -385,6 +385,9 @@ pub struct FeMaterial {
     /// With "separate": may a face across a brick's third natural direction (zeta: between
     /// the layers of a sheet) open? false (default): cracks run through the thickness only.
     pub crack_between_layers: bool,
+    /// With "separate": radius of the nonlocal mean of the stress that the crack trigger
+    /// compares with the strength, m (fe::nonlocal); 0 (default): each brick's own stress.
+    pub nonlocal_radius: f64,
 }
 
 /// The third failure trigger of the FE ice (`fe.material.tensile_failure`).
@@ -412,6 +415,7 @@ impl Default for FeMaterial {
             tensile_failure: TensileFailure::None,
             crack_in_rigid_contact: false,
             crack_between_layers: false,
+            nonlocal_radius: 0.0,
         }
     }
 }

@@ -76,6 +76,8 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("ice.fracture_energy", ice.fracture_energy, Ge(0.0), Le(1000.0), "J/m^2"),
         // Sea ice: 3.6-62 m/s measured (fe::crack_release); above the shear wave speed is a slip.
         ("ice.crack_speed", ice.crack_speed, Ge(0.0), Le(2000.0), "m/s"),
+        // Of the order of the ice thickness (fe::nonlocal); beyond some 100 m a unit slip.
+        ("fe.material.nonlocal_radius", m.nonlocal_radius, Ge(0.0), Le(100.0), "m"),
         ("ship.speed", ship.speed, Ge(0.0), Le(20.0), "m/s"),
         (
             "channel.width_ratio",

@@ -548,6 +548,64 @@ fn physical_hourglass<M: Material>(mat: &M, shapes: &ModeShapes<f64>, jac: &[Vec
     (resultants, tension)
 }
 
+/// The principal direction at the corner whose largest principal stress is the largest of
+/// the 8 stresses `corners`, if it reaches `strength`.
+pub(crate) fn worst_corner(corners: &[Sym; 8], strength: f64) -> Option<Vec3> {
+    // (sigma_1, deviator, its largest eigenvalue) at the worst corner past the strength.
+    let mut best: Option<(f64, Sym, f64)> = None;
+    for t in corners {
+        let mean = (t[0] + t[1] + t[2]) / 3.0;
+        let dev: Sym = [t[0] - mean, t[1] - mean, t[2] - mean, t[3], t[4], t[5]];
+        let dev_1 = largest_eigenvalue(&dev);
+        let s1 = dev_1 + mean;
+        if s1 >= strength && best.as_ref().is_none_or(|(b, _, _)| s1 > *b) {
+            best = Some((s1, dev, dev_1));
+        }
+    }
+    best.map(|(_, dev, dev_1)| eigenvector(&dev, dev_1))
+}
+
+/// The centre stress of `mp` in the local `frame`: sigma_ab = e_a . sigma . e_b.
+fn local_stress(mp: &MaterialPoint, frame: &[Vec3; 3]) -> [[f64; 3]; 3] {
+    let sig = mp.deviator;
+    let full = [[sig[0] - mp.pressure, sig[3], sig[5]], [sig[3], sig[1] - mp.pressure, sig[4]], [sig[5], sig[4], sig[2] - mp.pressure]];
+    std::array::from_fn(|r| std::array::from_fn(|c| (0..3).map(|i| frame[r][i] * (0..3).map(|j| full[i][j] * frame[c][j]).sum::<f64>()).sum()))
+}
+
+/// The stress at `corner` in the local frame: the centre stress `local` plus the axial
+/// stresses E' q / (4 a) xi of the bending hourglass modes there (`corner_tension`).
+fn corner_stress(local: &[[f64; 3]; 3], q: &[Vec3; 4], a: [f64; 3], e_plate: f64, corner: usize) -> Sym {
+    let amplitude = |mode: usize, axis: usize| e_plate * q[mode][axis] / (4.0 * a[axis]);
+    let pairs = [(1, 2), (0, 2), (0, 1)];
+    let xi = [hex8::NATURAL[0][corner], hex8::NATURAL[1][corner], hex8::NATURAL[2][corner]];
+    let mut axial = [0.0; 3];
+    for (mode, &(j, l)) in pairs.iter().enumerate() {
+        axial[j] += amplitude(mode, j) * xi[l];
+        axial[l] += amplitude(mode, l) * xi[j];
+    }
+    for i in 0..3 {
+        axial[i] += amplitude(3, i) * xi[(i + 1) % 3] * xi[(i + 2) % 3];
+    }
+    [local[0][0] + axial[0], local[1][1] + axial[1], local[2][2] + axial[2], local[0][1], local[1][2], local[2][0]]
+}
+
+/// The stress at the brick's 8 corners in the global frame, the samples of `corner_tension`
+/// (for `fe::nonlocal`): with `bending` (the physical form on an intact brick) the centre
+/// stress plus the bending of its hourglass displacements `q`, else the centre stress at every
+/// corner. `x` are the brick's nodes at the end of the step, where the element pass sampled.
+pub fn corner_stresses(mp: &MaterialPoint, q: &[Vec3; 4], x: &[Vec3; 8], e_plate: f64, bending: bool) -> [Sym; 8] {
+    let (frame, a) = co_rotational_frame(&hex8::centre_jacobian(x));
+    let local = local_stress(mp, &frame);
+    let q = if bending { *q } else { [[0.0; 3]; 4] };
+    std::array::from_fn(|corner| {
+        let t = corner_stress(&local, &q, a, e_plate, corner);
+        let t = [[t[0], t[3], t[5]], [t[3], t[1], t[4]], [t[5], t[4], t[2]]];
+        // sigma_ij = sum_ab e_a,i t_ab e_b,j.
+        let g = |i: usize, j: usize| (0..3).map(|r| frame[r][i] * (0..3).map(|c| t[r][c] * frame[c][j]).sum::<f64>()).sum::<f64>();
+        [g(0, 0), g(1, 1), g(2, 2), g(0, 1), g(1, 2), g(2, 0)]
+    })
+}
+
 /// Largest principal stress at the brick's 8 corners, where its extreme fibres are: the centre
 /// stress plus the axial stresses of the bending hourglass modes, and its direction if it
 /// reaches `strength`. Mode xi_j xi_l with local displacements Q = 8 delta (`physical_stiffness`)
@@ -556,10 +614,6 @@ fn physical_hourglass<M: Material>(mat: &M, shapes: &ModeShapes<f64>, jac: &[Vec
 /// two xi) / a_i. The stress added is E' eps_ii, E' = E / (1 - nu^2), the modulus the form bends
 /// with (the Poisson coupling of two bending directions and the twist shears are left out).
 fn corner_tension(mp: &MaterialPoint, q: &[Vec3; 4], frame: [Vec3; 3], a: [f64; 3], e_plate: f64, strength: f64) -> Option<Vec3> {
-    // Fibre stress of a mode's axial component at a corner coordinate of 1:
-    // E' 2 delta / a_axis = E' q / (4 a_axis).
-    let amplitude = |mode: usize, axis: usize| e_plate * q[mode][axis] / (4.0 * a[axis]);
-    let pairs = [(1, 2), (0, 2), (0, 1)];
     // Cheap bounds first: the corner eigenvalue exceeds the centre's by at most the largest
     // reach, and the centre's is at most `largest_eigenvalue_bound`.
     let reach_max = fibre_reach(q, a, e_plate);
@@ -574,34 +628,49 @@ fn corner_tension(mp: &MaterialPoint, q: &[Vec3; 4], frame: [Vec3; 3], a: [f64; 
     if sigma_1 >= strength {
         return Some(eigenvector(&mp.deviator, centre_1));
     }
-    // The centre stress in the local frame: sigma_ab = e_a . sigma . e_b.
-    let sig = mp.deviator;
-    let full = [[sig[0] - mp.pressure, sig[3], sig[5]], [sig[3], sig[1] - mp.pressure, sig[4]], [sig[5], sig[4], sig[2] - mp.pressure]];
-    let local: [[f64; 3]; 3] = std::array::from_fn(|r| {
-        std::array::from_fn(|c| (0..3).map(|i| frame[r][i] * (0..3).map(|j| full[i][j] * frame[c][j]).sum::<f64>()).sum())
-    });
-    // (sigma_1, deviator, its largest eigenvalue) at the worst corner past the strength.
-    let mut best: Option<(f64, Sym, f64)> = None;
-    for corner in 0..8 {
-        let xi = [hex8::NATURAL[0][corner], hex8::NATURAL[1][corner], hex8::NATURAL[2][corner]];
-        let mut axial = [0.0; 3];
-        for (mode, &(j, l)) in pairs.iter().enumerate() {
-            axial[j] += amplitude(mode, j) * xi[l];
-            axial[l] += amplitude(mode, l) * xi[j];
-        }
-        for i in 0..3 {
-            axial[i] += amplitude(3, i) * xi[(i + 1) % 3] * xi[(i + 2) % 3];
-        }
-        let t: Sym = [local[0][0] + axial[0], local[1][1] + axial[1], local[2][2] + axial[2], local[0][1], local[1][2], local[2][0]];
-        let mean = (t[0] + t[1] + t[2]) / 3.0;
-        let dev: Sym = [t[0] - mean, t[1] - mean, t[2] - mean, t[3], t[4], t[5]];
-        let dev_1 = largest_eigenvalue(&dev);
-        let s1 = dev_1 + mean;
-        if s1 >= strength && best.as_ref().is_none_or(|(b, _, _)| s1 > *b) {
-            best = Some((s1, dev, dev_1));
+    let local = local_stress(mp, &frame);
+    let n_local = worst_corner(&std::array::from_fn(|corner| corner_stress(&local, q, a, e_plate, corner)), strength)?;
+    Some([0, 1, 2].map(|i| (0..3).map(|m| frame[m][i] * n_local[m]).sum::<f64>()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The nonlocal trigger's samples (`corner_stresses`, global frame) are the local trigger's:
+    /// for a tilted, bent brick with a mean stress, the worst of them gives the direction and
+    /// the threshold `corner_tension` finds.
+    #[test]
+    fn corner_stresses_are_the_samples_of_the_corner_tension() {
+        let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+        // A 2 x 1 x 0.5 brick turned 0.3 rad about z.
+        let x: [Vec3; 8] = std::array::from_fn(|k| {
+            let p = [hex8::NATURAL[0][k] * 1.0, hex8::NATURAL[1][k] * 0.5, hex8::NATURAL[2][k] * 0.25];
+            [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
+        });
+        let mp = MaterialPoint { deviator: [0.2e5, -0.1e5, -0.1e5, 0.05e5, 0.0, 0.0], pressure: -0.1e5, ..MaterialPoint::default() };
+        let q = [[1e-6, 4e-6, 0.0], [3e-6, 0.0, -1e-6], [0.5e-6, 0.0, 0.0], [0.0, 0.0, 0.0]];
+        let e_plate = 6e9;
+        let (frame, a) = co_rotational_frame(&hex8::centre_jacobian(&x));
+        let corners = corner_stresses(&mp, &q, &x, e_plate, true);
+        let peak = corners
+            .iter()
+            .map(|t| {
+                let mean = (t[0] + t[1] + t[2]) / 3.0;
+                largest_eigenvalue(&[t[0] - mean, t[1] - mean, t[2] - mean, t[3], t[4], t[5]]) + mean
+            })
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(corner_tension(&mp, &q, frame, a, e_plate, peak * 1.000001).is_none());
+        let local = corner_tension(&mp, &q, frame, a, e_plate, peak * 0.999999).expect("at the peak");
+        let mean = worst_corner(&corners, peak * 0.999999).expect("at the peak");
+        assert!(hex8::dot(local, mean).abs() > 1.0 - 1e-9, "{local:?} vs {mean:?}");
+        // Without bending every corner holds the centre stress.
+        let centre = corner_stresses(&mp, &q, &x, e_plate, false);
+        let full = [mp.deviator[0] - mp.pressure, mp.deviator[1] - mp.pressure, mp.deviator[2] - mp.pressure, mp.deviator[3], mp.deviator[4], mp.deviator[5]];
+        for t in centre {
+            for k in 0..6 {
+                assert!((t[k] - full[k]).abs() < 1e-9 * 1e5, "{t:?} vs {full:?}");
+            }
         }
     }
-    let (_, dev, dev_1) = best?;
-    let n_local = eigenvector(&dev, dev_1);
-    Some([0, 1, 2].map(|i| (0..3).map(|m| frame[m][i] * n_local[m]).sum::<f64>()))
 }

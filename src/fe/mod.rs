@@ -11,6 +11,7 @@ pub mod hex8;
 pub mod lanes;
 pub mod material;
 pub mod mesh;
+pub mod nonlocal;
 pub mod model;
 pub mod solver;
 pub mod water;

@@ -144,6 +144,7 @@ fn build(loaded: &LoadedCase) -> Result<Simulation, RunError> {
     sim.crack_between_layers = case.fe.material.crack_between_layers;
     sim.crack_cohesion = scenario::crack_cohesion(case);
     sim.crack_release = scenario::crack_release(case);
+    sim.crack_trigger = scenario::crack_trigger(case);
     Ok(sim)
 }
 

@@ -28,6 +28,7 @@ use crate::fe::cohesive::CohesiveLaw;
 use crate::fe::crack_release::CrackRelease;
 use crate::fe::self_contact::SelfContactParams;
 use crate::fe::model::{MaterialModel, Model, VelocityBc};
+use crate::fe::nonlocal::NonlocalTrigger;
 use crate::fe::water::Water;
 
 /// Time over which the prescribed push speed ramps up from rest, s.
@@ -83,6 +84,13 @@ pub fn crack_cohesion(case: &Case) -> Option<CohesiveLaw> {
 pub fn crack_release(case: &Case) -> Option<CrackRelease> {
     let v = case.ice.crack_speed;
     (case.fe.material.tensile_failure == TensileFailure::Separate && v > 0.0).then_some(CrackRelease { crack_speed: v })
+}
+
+/// The nonlocal crack trigger of radius `fe.material.nonlocal_radius` (`fe::nonlocal`); none
+/// without discrete cracks or at zero radius (each brick's own corner stress).
+pub fn crack_trigger(case: &Case) -> Option<NonlocalTrigger> {
+    let r = case.fe.material.nonlocal_radius;
+    (case.fe.material.tensile_failure == TensileFailure::Separate && r > 0.0).then(|| NonlocalTrigger::new(r))
 }
 
 pub fn kernel(case: &Case) -> KernelParams {

@@ -234,6 +234,42 @@ pub fn between_layers(face: &Face, hex: &[u32; 8]) -> bool {
     HEX_FACES[..2].iter().any(|local| local.iter().all(|&k| face.nodes.contains(&hex[k])))
 }
 
+/// The faces above and below the face between bricks `pair` in their column: from the pair
+/// (e, o), the bricks b and c across e's and o's faces between layers on one side, if b and c
+/// share a face within 45 degrees of `normal`; then on from (b, c), away from (e, o), and the
+/// same on the other side. The through-thickness crack of a plate that the nonlocal trigger
+/// (`fe::nonlocal`) starts. Pairs lower id first, nearest first on each side.
+pub fn column_of(pair: (u32, u32), normal: Vec3, element_faces: &[[u32; 6]], faces: &[Face], hexes: &[[u32; 8]], x: &[Vec3]) -> Vec<(u32, u32)> {
+    // The bricks across `e`'s two faces between layers (NO_ELEMENT where none).
+    let stacked = |e: u32| -> Vec<u32> {
+        element_faces[e as usize]
+            .iter()
+            .map(|&f| &faces[f as usize])
+            .filter(|face| between_layers(face, &hexes[e as usize]))
+            .map(|face| if face.elements[0] == e { face.elements[1] } else { face.elements[0] })
+            .filter(|&b| b != NO_ELEMENT)
+            .collect()
+    };
+    let shared = |b: u32, c: u32| {
+        element_faces[b as usize].iter().map(|&f| &faces[f as usize]).find(|face| face.elements.contains(&c) && face.elements.contains(&b))
+    };
+    // The pairs (b, c) one layer on from (e, o), not back to `from`.
+    let on = |(e, o): (u32, u32), from: (u32, u32)| -> Vec<(u32, u32)> {
+        let aligned = |b: u32, c: u32| shared(b, c).is_some_and(|face| hex8::dot(face_normal(face, x), normal).abs() >= MIN_ALIGNMENT);
+        stacked(e).into_iter().filter(|&b| b != from.0).filter_map(|b| stacked(o).into_iter().filter(|&c| c != from.1).find(|&c| aligned(b, c)).map(|c| (b, c))).collect()
+    };
+    let mut column = Vec::new();
+    for start in on(pair, (NO_ELEMENT, NO_ELEMENT)) {
+        let (mut from, mut at) = (pair, start);
+        loop {
+            column.push((at.0.min(at.1), at.0.max(at.1)));
+            let Some(&next) = on(at, from).first() else { break };
+            (from, at) = (at, next);
+        }
+    }
+    column
+}
+
 /// Unit normal of a quadrilateral face (cross product of its diagonals).
 fn face_normal(face: &Face, x: &[Vec3]) -> Vec3 {
     let p = face.nodes.map(|i| x[i as usize]);
@@ -473,5 +509,36 @@ mod tests {
         assert_eq!(open([0.0, 0.0, 1.0], false), None);
         assert_eq!(open([1.0, 0.0, 0.0], true), pair(beside));
         assert_eq!(open([1.0, 0.0, 0.0], false), pair(beside));
+    }
+
+    /// The column of a face: in a 2 x 1 x 3 block (three layers), the face between the two
+    /// middle bricks has the faces between the bottom and top pairs above and below it, nearest
+    /// first; a face normal to the opened one (across y) is not on its column.
+    #[test]
+    fn the_column_of_a_face_is_the_faces_above_and_below_it() {
+        let mesh = block([0.0; 3], [2.0, 1.0, 3.0], [2, 1, 3]).unwrap();
+        let faces: Vec<Face> = mesh.faces();
+        let mut element_faces = vec![Vec::new(); mesh.hexes.len()];
+        for (f, face) in faces.iter().enumerate() {
+            for &e in face.elements.iter().filter(|&&e| e != NO_ELEMENT) {
+                element_faces[e as usize].push(f as u32);
+            }
+        }
+        let element_faces: Vec<[u32; 6]> = element_faces.into_iter().map(|l| l.try_into().unwrap()).collect();
+        let centre = |e: usize| (0..3).map(|d| mesh.hexes[e].iter().map(|&n| mesh.coords[n as usize][d]).sum::<f64>() / 8.0).collect::<Vec<f64>>();
+        let at = |x: f64, z: f64| (0..mesh.hexes.len()).find(|&e| centre(e) == vec![x, 0.5, z]).unwrap() as u32;
+        let ordered = |a: u32, b: u32| (a.min(b), a.max(b));
+        let middle = ordered(at(0.5, 1.5), at(1.5, 1.5));
+        let column = column_of(middle, [1.0, 0.0, 0.0], &element_faces, &faces, &mesh.hexes, &mesh.coords);
+        let mut expected = vec![ordered(at(0.5, 0.5), at(1.5, 0.5)), ordered(at(0.5, 2.5), at(1.5, 2.5))];
+        let mut found = column.clone();
+        found.sort_unstable();
+        expected.sort_unstable();
+        assert_eq!(found, expected);
+        // From the top face: the middle one, then the bottom one.
+        let top = ordered(at(0.5, 2.5), at(1.5, 2.5));
+        assert_eq!(column_of(top, [1.0, 0.0, 0.0], &element_faces, &faces, &mesh.hexes, &mesh.coords), vec![middle, ordered(at(0.5, 0.5), at(1.5, 0.5))]);
+        // A tension across y finds no face of the column aligned with it.
+        assert!(column_of(middle, [0.0, 1.0, 0.0], &element_faces, &faces, &mesh.hexes, &mesh.coords).is_empty());
     }
 }

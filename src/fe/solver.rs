@@ -14,7 +14,8 @@ use rayon::prelude::*;
 use crate::fe::cohesive::CohesiveLaw;
 use crate::fe::contact::{self, Clearance, ContactInput, Revealed, RigidContact};
 use crate::fe::crack_release::CrackRelease;
-use crate::fe::element::ElementState;
+use crate::fe::nonlocal::{BrickSample, NonlocalTrigger};
+use crate::fe::element::{self, ElementState, HourglassForm};
 use crate::fe::element_pass::{element_loop, PassSummary, EVENT_FAILED, EVENT_NONE, EVENT_TENSION};
 use crate::fe::energy::Energies;
 use crate::fe::hex8::{self, Vec3};
@@ -167,6 +168,9 @@ pub struct Simulation {
     /// With discrete cracks: the release of an opened face over the time a crack crosses it
     /// (`ice.crack_speed`; None: at once).
     pub crack_release: Option<CrackRelease>,
+    /// With discrete cracks: the mean over a radius that the trigger compares with the strength
+    /// (`fe.material.nonlocal_radius`; None: each brick's own corner stress).
+    pub crack_trigger: Option<NonlocalTrigger>,
     /// Raw work accumulators: all external forces on the ice (contact included), contact
     /// forces on the ice, and the drivers of the rigid bodies.
     pub(crate) work_on_ice: f64,
@@ -281,6 +285,7 @@ impl Simulation {
             crack_between_layers: false,
             crack_cohesion: None,
             crack_release: None,
+            crack_trigger: None,
             work_on_ice: 0.0,
             work_contact_on_ice: 0.0,
             work_drivers: 0.0,
@@ -788,28 +793,32 @@ impl Simulation {
     /// the nodal sums, so this step's element forces already go to the split nodes.
     fn separate(&mut self) {
         let mut opened_now = Vec::new();
-        for e in 0..self.elements.len() {
-            if self.element_event[e] != EVENT_TENSION {
-                continue;
-            }
-            self.element_event[e] = EVENT_NONE;
-            if !self.elements[e].alive {
-                continue;
-            }
+        for (e, normal) in self.tensions() {
+            let e = e as usize;
             let elements = &self.elements;
             let alive = |b: u32| elements[b as usize].alive;
             let stress_across = |b: u32, n: Vec3| normal_stress(&elements[b as usize].mp, n);
             let hex = &self.model.mesh.hexes[e];
             let between_layers = self.crack_between_layers;
             let may_open = |f: &Face| between_layers || !separation::between_layers(f, hex);
-            let pair = separation::face_to_open(e as u32, self.tension_normal[e], &self.element_faces[e], &self.faces, &self.x, alive, may_open, stress_across, &self.separation);
+            let pair = separation::face_to_open(e as u32, normal, &self.element_faces[e], &self.faces, &self.x, alive, may_open, stress_across, &self.separation);
             // A brick pressed by a rigid body crushes rather than cracks, and no crack of a
             // neighbour cuts it off (the field `crack_in_rigid_contact`; docs/fe-model.md,
             // "separate").
             let hexes = &self.model.mesh.hexes;
             let pressed = |b: u32| hexes[b as usize].iter().any(|&n| self.rigid_touched[n as usize]);
             let pair = pair.filter(|&(a, b)| self.crack_in_rigid_contact || !(pressed(a) || pressed(b)));
-            if let Some(pair) = pair {
+            let Some(pair) = pair else { continue };
+            // The nonlocal trigger is a plate's: its crack runs through the thickness.
+            let column = match self.crack_trigger {
+                Some(_) => separation::column_of(pair, normal, &self.element_faces, &self.faces, hexes, &self.x),
+                None => Vec::new(),
+            };
+            for pair in std::iter::once(pair).chain(column) {
+                let may = alive(pair.0) && alive(pair.1) && !self.separation.is_open(pair.0, pair.1);
+                if !may || !(self.crack_in_rigid_contact || !(pressed(pair.0) || pressed(pair.1))) {
+                    continue;
+                }
                 self.separation.opened.insert(pair);
                 let opened_at = self.time;
                 self.separation.faces.extend(separation::OpenedFace::between(pair.0, pair.1, hexes).map(|face| separation::OpenedFace { opened_at, ..face }));
@@ -840,6 +849,51 @@ impl Simulation {
         if !parents.is_empty() {
             self.add_split_nodes(&parents);
         }
+    }
+
+    /// The live bricks whose tension asks for a crack this step and its principal direction,
+    /// in brick order: those the element pass flagged, or with `crack_trigger` those whose
+    /// mean stress reaches the strength (`nonlocal`). Clears the flags.
+    fn tensions(&mut self) -> Vec<(u32, Vec3)> {
+        let mut flagged = Vec::new();
+        for (e, event) in self.element_event.iter_mut().enumerate() {
+            if *event == EVENT_TENSION {
+                *event = EVENT_NONE;
+                if self.elements[e].alive {
+                    flagged.push(e as u32);
+                }
+            }
+        }
+        let Some(trigger) = self.crack_trigger.as_mut() else {
+            return flagged.into_iter().map(|e| (e, self.tension_normal[e as usize])).collect();
+        };
+        if flagged.is_empty() {
+            return Vec::new();
+        }
+        let hexes = &self.model.mesh.hexes;
+        let elements = &self.elements;
+        if !trigger.is_built() {
+            trigger.build(hexes, &self.model.mesh.coords, |e| elements[e].volume0);
+        }
+        let material = self.model.material.as_dyn();
+        let e_plate = element::plate_modulus(material.bulk_modulus(), material.shear_modulus());
+        let physical = self.model.kernel.hourglass == HourglassForm::Physical;
+        let x = &self.x;
+        let eligible = |e: u32| {
+            let st = &elements[e as usize];
+            st.alive && !st.mp.failed && !st.mp.cracked()
+        };
+        let sample = |e: u32| {
+            let st = &elements[e as usize];
+            BrickSample {
+                alive: st.alive,
+                mp: &st.mp,
+                hourglass: &st.hourglass_force,
+                x: hexes[e as usize].map(|n| x[n as usize]),
+                bending: physical && !st.mp.failed && !st.mp.cracked(),
+            }
+        };
+        trigger.tensions(&flagged, eligible, sample, e_plate, material.tensile_strength())
     }
 
     /// Appends the nodes split from `parents` (the bricks already point at them): each copy
