@@ -20,14 +20,20 @@
 //! the unknown, M a = f becomes a small symmetric positive system per group of edges that
 //! share nodes (a column of the sheet: one edge per layer):
 //!   s_e / gamma_e + sum_f s_f sum_{n in e and f} sign_e(n) sign_f(n) (e . P_n f_dir) / m_n
-//!     = e . (a0_j - a0_i),
+//!     = e . (a0_j - a0_i) + de/dt . (v_j - v_i),
 //! a0 = f / m the lumped acceleration (the prescribed value on supported components, P_n the
 //! projection on the node's free components); then a_n = a0_n - sum_e sign_e(n) s_e P_n e / m_n
 //! and the support reaction of a prescribed component gains sum_e sign_e(n) s_e e. The groups
 //! share no node, so each is solved and its nodes corrected in one go, in parallel tasks of
 //! whole groups (the only `unsafe` of the module: the tasks write disjoint nodes). The mass
-//! follows the edges' directions; the terms of its rate of change (quadratic in the stretch
-//! rates, zero for rigid motions) are left out.
+//! follows the edges' directions, and s_e = gamma d/dt (e . (v_j - v_i)) = gamma (e . (a_j -
+//! a_i) + de/dt . (v_j - v_i)): the second term, |(v_j - v_i)_perp|^2 / L_e at the half-step
+//! velocities (the edge's turn, L_e its length), is the centripetal part of a turning edge's
+//! relative acceleration. Without it (until session 25) a rigid rotation at omega gave each
+//! edge the spurious force -gamma L omega_perp^2, and the system M a = f with a mass that
+//! turns with the edges gained energy at the rate gamma (e . dv)(de/dt . dv); with it, M a +
+//! gamma b (db/dt . v) = f keeps 1/2 v M v + V (b = e (x) (delta_j - delta_i)). The other
+//! rate terms of the Lagrangian (gamma db/dt (b . v) - dT/dx) do no work and are left out.
 
 use rayon::prelude::*;
 
@@ -169,7 +175,8 @@ impl ThicknessInertia {
     /// components, the prescribed value on supported ones; `free[n][d]`): corrects `a` in
     /// place and adds the edges' inertial forces to the `reaction` of supported components and
     /// to `f_ext` (which holds the reactions as external forces).
-    pub fn solve(&mut self, x: &[Vec3], mass: &[f64], free: impl Fn(usize, usize) -> bool + Sync, a: &mut [Vec3], reaction: &mut [Vec3], f_ext: &mut [Vec3]) {
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve(&mut self, x: &[Vec3], v: &[Vec3], mass: &[f64], free: impl Fn(usize, usize) -> bool + Sync, a: &mut [Vec3], reaction: &mut [Vec3], f_ext: &mut [Vec3]) {
         const GROUPS_PER_TASK: usize = 512;
         let (edges, gamma, couplings) = (&self.edges, &self.gamma, &self.couplings);
         self.direction.resize(edges.len(), [0.0; 3]);
@@ -194,7 +201,7 @@ impl ThicknessInertia {
                 // SAFETY (both blocks): the groups are the connected components of the edges
                 // over the nodes (`new`), so no node is in two groups, and each group is in one
                 // task: a task reads and writes only its own groups' nodes, one at a time.
-                solve_group(g.clone(), edges, gamma, x, &couplings[c.clone()], |n| unsafe { out.acceleration(n) }, &mut d[local.clone()], &mut f[local]);
+                solve_group(g.clone(), edges, gamma, (x, v), &couplings[c.clone()], |n| unsafe { out.acceleration(n) }, &mut d[local.clone()], &mut f[local]);
                 for &n in &group_nodes[nodes.clone()] {
                     let n = n as usize;
                     let (a, r, fe) = unsafe { out.node(n) };
@@ -291,7 +298,7 @@ fn solve_group(
     group: std::ops::Range<usize>,
     edges: &[[u32; 2]],
     gamma: &[f64],
-    x: &[Vec3],
+    (x, v): (&[Vec3], &[Vec3]),
     couplings: &[Coupling],
     a: impl Fn(usize) -> Vec3,
     direction: &mut [Vec3],
@@ -309,8 +316,13 @@ fn solve_group(
     let rhs = force;
     for (p, k) in group.clone().enumerate() {
         let [i, j] = edges[k];
-        direction[p] = unit(hex8::sub(x[j as usize], x[i as usize]));
-        rhs[p] = hex8::dot(direction[p], hex8::sub(a(j as usize), a(i as usize)));
+        let edge = hex8::sub(x[j as usize], x[i as usize]);
+        direction[p] = unit(edge);
+        // de/dt . dv = |dv_perp|^2 / L (module header).
+        let dv = hex8::sub(v[j as usize], v[i as usize]);
+        let along = hex8::dot(direction[p], dv);
+        let turn = (hex8::dot(dv, dv) - along * along) / hex8::dot(edge, edge).sqrt();
+        rhs[p] = hex8::dot(direction[p], hex8::sub(a(j as usize), a(i as usize))) + turn;
         m[p * n + p] = 1.0 / gamma[k];
     }
     for c in couplings {
@@ -388,14 +400,14 @@ mod tests {
         let mut a: Vec<Vec3> = (0..n).map(|k| if k == 0 { [f[0][0] / mass[0], f[0][1] / mass[0], 0.0] } else { f[k].map(|c| c / mass[k]) }).collect();
         let mut reaction = vec![[0.0; 3]; n];
         reaction[0][2] = -f[0][2];
-        ti.solve(&x, &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]);
+        ti.solve(&x, &vec![[0.0; 3]; n], &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]);
         assert_full_system(&ti, &x, &mass, &a, &f, &reaction);
         assert_eq!(a[0][2], 0.0);
         // A translation field: lumped accelerations equal, no stretch, nothing changes.
         let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
         let mut a: Vec<Vec3> = vec![[0.1, -0.2, 0.3]; n];
         let before = a.clone();
-        ti.solve(&x, &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
+        ti.solve(&x, &vec![[0.0; 3]; n], &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
         for (u, w) in a.iter().zip(&before) {
             assert!((0..3).all(|d| (u[d] - w[d]).abs() < 1e-15));
         }
@@ -441,7 +453,7 @@ mod tests {
             let mut a: Vec<Vec3> = (0..n).map(|k| std::array::from_fn(|d| if free(k, d) { f[k][d] / mass[k] } else { 0.0 })).collect();
             let mut reaction: Vec<Vec3> = (0..n).map(|k| std::array::from_fn(|d| if free(k, d) { 0.0 } else { -f[k][d] })).collect();
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-            pool.install(|| ti.solve(&x, &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]));
+            pool.install(|| ti.solve(&x, &vec![[0.0; 3]; n], &mass, free, &mut a, &mut reaction, &mut vec![[0.0; 3]; n]));
             (ti, a, reaction)
         };
         let (ti, a, reaction) = solve_on(3);
@@ -466,5 +478,37 @@ mod tests {
         // Uniform thickness strain rate 1/s: each of the 6 edges stretches at 0.5 m/s.
         let gammas: f64 = ti.gamma.iter().sum();
         assert!((ti.kinetic_energy(&mesh.coords, &stretch) - 0.5 * gammas * 0.25).abs() < 1e-12);
+    }
+
+    /// A column of two bricks spinning rigidly at omega (tilted axis through its centre), its
+    /// lumped accelerations the exact centripetal ones omega x (omega x r): the added inertia
+    /// changes none of them (each edge's inertial force gamma (e . da + de/dt . dv) is zero).
+    /// Without the turn term de/dt . dv each edge got -gamma L |omega x e|^2, and the
+    /// accelerations changed by up to 1.3 m/s^2 here (omega 2 rad/s, L 0.5 m, s = 8).
+    #[test]
+    fn a_spinning_column_keeps_its_rigid_accelerations() {
+        let mesh = crate::fe::mesh::block([-0.4, -0.4, -0.5], [0.8, 0.8, 1.0], [1, 1, 2]).unwrap();
+        let n = mesh.n_nodes();
+        let element_mass = vec![300.0, 300.0];
+        let mut mass = vec![0.0; n];
+        for (h, m) in mesh.hexes.iter().zip(&element_mass) {
+            h.iter().for_each(|&k| mass[k as usize] += m / 8.0);
+        }
+        let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
+        let omega = [1.6, 0.9, 0.7];
+        let x = mesh.coords.clone();
+        let v: Vec<Vec3> = x.iter().map(|&p| hex8::cross(omega, p)).collect();
+        let centripetal: Vec<Vec3> = v.iter().map(|&u| hex8::cross(omega, u)).collect();
+        let mut a = centripetal.clone();
+        ti.solve(&x, &v, &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
+        for (u, w) in a.iter().zip(&centripetal) {
+            assert!((0..3).all(|d| (u[d] - w[d]).abs() < 1e-12), "{u:?} vs {w:?}");
+        }
+        // Without the turn (velocities not given) the edges pull: the test can fail.
+        let mut a = centripetal.clone();
+        ti.solve(&x, &vec![[0.0; 3]; n], &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
+        let worst = a.iter().zip(&centripetal).map(|(u, w)| (0..3).map(|d| (u[d] - w[d]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+        println!("largest change of a without the turn term: {worst:.3} m/s^2");
+        assert!(worst > 0.1, "{worst}");
     }
 }
