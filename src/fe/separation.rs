@@ -476,19 +476,25 @@ mod tests {
     /// along z opens the face to the brick above it only where faces between layers may
     /// open; pulled along x it opens the face to its x neighbour either way. `between_layers`
     /// picks exactly the two z faces of each brick (the block's layers lie along zeta).
+    /// Each brick's 6 faces (indices into `faces`).
+    fn faces_of_bricks(faces: &[Face], bricks: usize) -> Vec<[u32; 6]> {
+        let mut of = vec![Vec::new(); bricks];
+        for (f, face) in faces.iter().enumerate() {
+            for &e in face.elements.iter().filter(|&&e| e != NO_ELEMENT) {
+                of[e as usize].push(f as u32);
+            }
+        }
+        of.into_iter().map(|l| l.try_into().unwrap()).collect()
+    }
+
     #[test]
     fn cracks_between_layers_open_only_where_allowed() {
         let mesh = block([0.0; 3], [2.0, 2.0, 1.0], [2, 2, 2]).unwrap();
         let faces: Vec<Face> = mesh.faces();
-        let mut element_faces = vec![Vec::new(); mesh.hexes.len()];
-        for (f, face) in faces.iter().enumerate() {
-            for &e in face.elements.iter().filter(|&&e| e != NO_ELEMENT) {
-                element_faces[e as usize].push(f as u32);
-            }
-        }
+        let element_faces = faces_of_bricks(&faces, mesh.hexes.len());
         let centre = |e: usize| (0..3).map(|d| mesh.hexes[e].iter().map(|&n| mesh.coords[n as usize][d]).sum::<f64>() / 8.0).collect::<Vec<f64>>();
         for (e, list) in element_faces.iter().enumerate() {
-            for &f in list {
+            for &f in list.iter() {
                 let face = &faces[f as usize];
                 let horizontal = face.nodes.iter().all(|&n| mesh.coords[n as usize][2] == mesh.coords[face.nodes[0] as usize][2]);
                 assert_eq!(between_layers(face, &mesh.hexes[e]), horizontal, "brick {e}, face {:?}", face.nodes);
@@ -498,7 +504,7 @@ mod tests {
         let e = (0..mesh.hexes.len()).find(|&e| centre(e) == vec![0.5, 0.5, 0.25]).unwrap();
         let above = (0..mesh.hexes.len()).find(|&b| centre(b) == vec![0.5, 0.5, 0.75]).unwrap() as u32;
         let beside = (0..mesh.hexes.len()).find(|&b| centre(b) == vec![1.5, 0.5, 0.25]).unwrap() as u32;
-        let own: [u32; 6] = element_faces[e].clone().try_into().unwrap();
+        let own = element_faces[e];
         let sep = Separation::default();
         let open = |normal: Vec3, layers: bool| {
             let hex = mesh.hexes[e];
@@ -518,13 +524,7 @@ mod tests {
     fn the_column_of_a_face_is_the_faces_above_and_below_it() {
         let mesh = block([0.0; 3], [2.0, 1.0, 3.0], [2, 1, 3]).unwrap();
         let faces: Vec<Face> = mesh.faces();
-        let mut element_faces = vec![Vec::new(); mesh.hexes.len()];
-        for (f, face) in faces.iter().enumerate() {
-            for &e in face.elements.iter().filter(|&&e| e != NO_ELEMENT) {
-                element_faces[e as usize].push(f as u32);
-            }
-        }
-        let element_faces: Vec<[u32; 6]> = element_faces.into_iter().map(|l| l.try_into().unwrap()).collect();
+        let element_faces = faces_of_bricks(&faces, mesh.hexes.len());
         let centre = |e: usize| (0..3).map(|d| mesh.hexes[e].iter().map(|&n| mesh.coords[n as usize][d]).sum::<f64>() / 8.0).collect::<Vec<f64>>();
         let at = |x: f64, z: f64| (0..mesh.hexes.len()).find(|&e| centre(e) == vec![x, 0.5, z]).unwrap() as u32;
         let ordered = |a: u32, b: u32| (a.min(b), a.max(b));
