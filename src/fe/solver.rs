@@ -807,7 +807,8 @@ impl Simulation {
             // "separate").
             let hexes = &self.model.mesh.hexes;
             let pressed = |b: u32| hexes[b as usize].iter().any(|&n| self.rigid_touched[n as usize]);
-            let pair = pair.filter(|&(a, b)| self.crack_in_rigid_contact || !(pressed(a) || pressed(b)));
+            let allowed = |(a, b): (u32, u32)| self.crack_in_rigid_contact || !(pressed(a) || pressed(b));
+            let pair = pair.filter(|&p| allowed(p));
             let Some(pair) = pair else { continue };
             // The nonlocal trigger is a plate's: its crack runs through the thickness.
             let column = match self.crack_trigger {
@@ -816,7 +817,7 @@ impl Simulation {
             };
             for pair in std::iter::once(pair).chain(column) {
                 let may = alive(pair.0) && alive(pair.1) && !self.separation.is_open(pair.0, pair.1);
-                if !may || !(self.crack_in_rigid_contact || !(pressed(pair.0) || pressed(pair.1))) {
+                if !may || !allowed(pair) {
                     continue;
                 }
                 self.separation.opened.insert(pair);

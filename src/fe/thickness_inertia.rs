@@ -317,11 +317,13 @@ fn solve_group(
     for (p, k) in group.clone().enumerate() {
         let [i, j] = edges[k];
         let edge = hex8::sub(x[j as usize], x[i as usize]);
-        direction[p] = unit(edge);
+        let length = hex8::dot(edge, edge).sqrt();
+        let inv = 1.0 / length;
+        direction[p] = edge.map(|c| c * inv);
         // de/dt . dv = |dv_perp|^2 / L (module header).
         let dv = hex8::sub(v[j as usize], v[i as usize]);
         let along = hex8::dot(direction[p], dv);
-        let turn = (hex8::dot(dv, dv) - along * along) / hex8::dot(edge, edge).sqrt();
+        let turn = (hex8::dot(dv, dv) - along * along) / length;
         rhs[p] = hex8::dot(direction[p], hex8::sub(a(j as usize), a(i as usize))) + turn;
         m[p * n + p] = 1.0 / gamma[k];
     }
