@@ -30,7 +30,7 @@ use std::collections::BTreeMap;
 
 use crate::fe::element;
 use crate::fe::hex8::Vec3;
-use crate::fe::material::{MaterialPoint, Sym};
+use crate::fe::material::{self, MaterialPoint, Sym};
 
 /// The neighbourhoods of the nonlocal mean, built from the reference mesh at first use.
 #[derive(Debug, Clone)]
@@ -40,6 +40,12 @@ pub struct NonlocalTrigger {
     /// Per brick, the slice of `neighbours` that holds its (brick, weight) pairs, itself included.
     offsets: Vec<u32>,
     neighbours: Vec<(u32, f64)>,
+    /// Scratch of `tensions`, reused across steps: per brick its index in `samples` (u32::MAX
+    /// where not sampled in this call); the sampled bricks' corner stresses (None for a dead
+    /// brick) and, at the same index, their largest `principal_bound` (NaN for a dead brick).
+    slot: Vec<u32>,
+    samples: Vec<(u32, Option<[Sym; 8]>)>,
+    bounds: Vec<f64>,
 }
 
 /// What the trigger reads of one brick in a step.
@@ -54,7 +60,7 @@ pub struct BrickSample<'a> {
 
 impl NonlocalTrigger {
     pub fn new(radius: f64) -> Self {
-        NonlocalTrigger { radius, offsets: Vec::new(), neighbours: Vec::new() }
+        NonlocalTrigger { radius, offsets: Vec::new(), neighbours: Vec::new(), slot: Vec::new(), samples: Vec::new(), bounds: Vec::new() }
     }
 
     /// Builds the neighbourhoods from the bricks' reference nodes and initial volumes: a grid
@@ -95,6 +101,7 @@ impl NonlocalTrigger {
             self.neighbours.extend(near);
             self.offsets.push(self.neighbours.len() as u32);
         }
+        self.slot = vec![u32::MAX; hexes.len()];
     }
 
     pub fn is_built(&self) -> bool {
@@ -110,7 +117,7 @@ impl NonlocalTrigger {
     /// `eligible` tells which bricks may crack at all (alive, intact material); `sample` gives a
     /// brick's state; `e_plate` is the plate modulus of `element::corner_stresses`.
     pub fn tensions<'a>(
-        &self,
+        &mut self,
         flagged: &[u32],
         eligible: impl Fn(u32) -> bool,
         sample: impl Fn(u32) -> BrickSample<'a>,
@@ -120,36 +127,61 @@ impl NonlocalTrigger {
         let mut candidates: Vec<u32> = flagged.iter().flat_map(|&f| self.neighbours_of(f).iter().map(|&(j, _)| j)).collect();
         candidates.sort_unstable();
         candidates.dedup();
-        let mut corners: BTreeMap<u32, Option<[Sym; 8]>> = BTreeMap::new();
         let mut out = Vec::new();
-        for e in candidates {
+        for &e in &candidates {
             if !eligible(e) {
                 continue;
             }
-            let mut sum = [[0.0; 6]; 8];
-            let mut weight = 0.0;
-            for &(j, w) in self.neighbours_of(e) {
-                let stresses = corners.entry(j).or_insert_with(|| {
+            let range = self.offsets[e as usize] as usize..self.offsets[e as usize + 1] as usize;
+            for &(j, _) in &self.neighbours[range.clone()] {
+                if self.slot[j as usize] == u32::MAX {
+                    self.slot[j as usize] = self.samples.len() as u32;
                     let s = sample(j);
-                    s.alive.then(|| element::corner_stresses(s.mp, s.hourglass, &s.x, e_plate, s.bending))
-                });
-                let Some(stresses) = stresses else { continue };
-                weight += w;
+                    let stresses = s.alive.then(|| element::corner_stresses(s.mp, s.hourglass, &s.x, e_plate, s.bending));
+                    self.bounds.push(stresses.map_or(f64::NAN, |c| c.iter().map(principal_bound).fold(f64::NEG_INFINITY, f64::max)));
+                    self.samples.push((j, stresses));
+                }
+            }
+            let near = &self.neighbours[range];
+            // The largest principal stress of a mean is at most the mean of the bounds
+            // (both are convex): most candidates are dismissed without the tensor sums.
+            let (mut weight, mut bound) = (0.0, 0.0);
+            for &(j, w) in near {
+                let b = self.bounds[self.slot[j as usize] as usize];
+                if !b.is_nan() {
+                    weight += w;
+                    bound += w * b;
+                }
+            }
+            if weight <= 0.0 || bound < weight * strength * (1.0 - 1e-9) {
+                continue;
+            }
+            let mut sum = [[0.0; 6]; 8];
+            for &(j, w) in near {
+                let Some(stresses) = &self.samples[self.slot[j as usize] as usize].1 else { continue };
                 for (acc, t) in sum.iter_mut().zip(stresses.iter()) {
                     for k in 0..6 {
                         acc[k] += w * t[k];
                     }
                 }
             }
-            if weight <= 0.0 {
-                continue;
-            }
             if let Some(normal) = element::worst_corner(&sum.map(|t| t.map(|c| c / weight)), strength) {
                 out.push((e, normal));
             }
         }
+        for (j, _) in self.samples.drain(..) {
+            self.slot[j as usize] = u32::MAX;
+        }
+        self.bounds.clear();
         out
     }
+}
+
+/// An upper bound of the largest principal value of a stress `t`, convex in `t`: the mean
+/// normal stress plus `largest_eigenvalue_bound` of the deviator (a norm of it).
+fn principal_bound(t: &Sym) -> f64 {
+    let mean = (t[0] + t[1] + t[2]) / 3.0;
+    mean + material::largest_eigenvalue_bound(&[t[0] - mean, t[1] - mean, t[2] - mean, t[3], t[4], t[5]])
 }
 
 #[cfg(test)]
@@ -179,7 +211,7 @@ mod tests {
         MaterialPoint { deviator: [2.0 * s / 3.0, -s / 3.0, -s / 3.0, 0.0, 0.0, 0.0], pressure: -s / 3.0, ..MaterialPoint::default() }
     }
 
-    fn tensions(trigger: &NonlocalTrigger, hexes: &[[u32; 8]], coords: &[Vec3], stress: &[f64], flagged: &[u32]) -> Vec<(u32, Vec3)> {
+    fn tensions(trigger: &mut NonlocalTrigger, hexes: &[[u32; 8]], coords: &[Vec3], stress: &[f64], flagged: &[u32]) -> Vec<(u32, Vec3)> {
         let mps: Vec<MaterialPoint> = stress.iter().map(|&s| tension(s)).collect();
         let q = [[0.0; 3]; 4];
         let sample = |e: u32| BrickSample { alive: true, mp: &mps[e as usize], hourglass: &q, x: hexes[e as usize].map(|n| coords[n as usize]), bending: false };
@@ -209,7 +241,7 @@ mod tests {
         trigger.build(&hexes, &coords, |_| 1.0);
         let stress = [0.5, 1.2, 0.9, 1.0, 3.0, 0.2];
         let flagged = [1, 3, 4];
-        let found: Vec<u32> = tensions(&trigger, &hexes, &coords, &stress, &flagged).iter().map(|t| t.0).collect();
+        let found: Vec<u32> = tensions(&mut trigger, &hexes, &coords, &stress, &flagged).iter().map(|t| t.0).collect();
         assert_eq!(found, flagged);
     }
 
@@ -223,9 +255,9 @@ mod tests {
         let share = 1.0 / (1.0 + 2.0 * w1 + 2.0 * w2);
         let mut stress = [0.0; 6];
         stress[2] = 0.999 / share;
-        assert!(tensions(&trigger, &hexes, &coords, &stress, &[2]).is_empty());
+        assert!(tensions(&mut trigger, &hexes, &coords, &stress, &[2]).is_empty());
         stress[2] = 1.001 / share;
-        let found = tensions(&trigger, &hexes, &coords, &stress, &[2]);
+        let found = tensions(&mut trigger, &hexes, &coords, &stress, &[2]);
         assert_eq!(found.len(), 1);
         assert_eq!(found[0].0, 2);
         assert!((found[0].1[0].abs() - 1.0).abs() < 1e-9, "along x: {:?}", found[0].1);
@@ -238,7 +270,20 @@ mod tests {
         trigger.build(&hexes, &coords, |_| 1.0);
         // The flagged brick's neighbours reach the strength too (all of them are at it).
         let stress = [1.0 + 1e-9; 6];
-        let found: Vec<u32> = tensions(&trigger, &hexes, &coords, &stress, &[0]).iter().map(|t| t.0).collect();
+        let found: Vec<u32> = tensions(&mut trigger, &hexes, &coords, &stress, &[0]).iter().map(|t| t.0).collect();
         assert_eq!(found, vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn the_principal_bound_is_at_least_the_largest_principal_stress() {
+        let stresses: [Sym; 4] = [[3.0, -1.0, 0.5, 0.7, -0.2, 1.1], [1.0, 1.0, 1.0, 0.0, 0.0, 0.0], [2.0, 0.0, 0.0, 0.0, 0.0, 0.0], [-1.0, -4.0, 2.0, -2.0, 0.3, 0.0]];
+        for t in stresses {
+            let mean = (t[0] + t[1] + t[2]) / 3.0;
+            let s1 = mean + material::largest_eigenvalue(&[t[0] - mean, t[1] - mean, t[2] - mean, t[3], t[4], t[5]]);
+            assert!(principal_bound(&t) >= s1 - 1e-12, "{t:?}: bound {} below sigma_1 {s1}", principal_bound(&t));
+        }
+        // Equal for uniaxial tension, and for a hydrostatic stress.
+        assert!((principal_bound(&stresses[2]) - 2.0).abs() < 1e-12);
+        assert!((principal_bound(&stresses[1]) - 1.0).abs() < 1e-12);
     }
 }
