@@ -513,4 +513,81 @@ mod tests {
         println!("largest change of a without the turn term: {worst:.3} m/s^2");
         assert!(worst > 0.1, "{worst}");
     }
+
+    /// The energy claim of the module header: with the turn term, M a + gamma b (db/dt . v) = f
+    /// keeps 1/2 v M v + V. A free column of two bricks, its thickness edges springs
+    /// (V = 1/2 k sum (L - L0)^2, period about 0.1 s with the lumped mass), set spinning at
+    /// 2 rad/s about a tilted axis while its edges stretch, integrated by RK4 (dt = 1e-4 s,
+    /// local error of order (omega dt)^5) over 1 s: the total energy holds to 1e-9 of itself
+    /// (measured -5e-14). Without the turn term (zero velocities given to `solve`) the mass
+    /// that turns with the edges exchanges energy with the motion: it drifts by more than 1e-3
+    /// of itself (measured -1.7e-2).
+    #[test]
+    fn a_spinning_stretching_column_keeps_its_energy() {
+        let mesh = crate::fe::mesh::block([-0.4, -0.4, -0.5], [0.8, 0.8, 1.0], [1, 1, 2]).unwrap();
+        let n = mesh.n_nodes();
+        let element_mass = vec![300.0, 300.0];
+        let mut mass = vec![0.0; n];
+        for (h, m) in mesh.hexes.iter().zip(&element_mass) {
+            h.iter().for_each(|&k| mass[k as usize] += m / 8.0);
+        }
+        let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
+        let edges = ti.edges.clone();
+        let length = |x: &[Vec3], [i, j]: [u32; 2]| {
+            let d = hex8::sub(x[j as usize], x[i as usize]);
+            hex8::dot(d, d).sqrt()
+        };
+        let rest: Vec<f64> = edges.iter().map(|&e| length(&mesh.coords, e)).collect();
+        let stiffness = 1.5e5;
+        let potential = |x: &[Vec3]| edges.iter().zip(&rest).map(|(&e, l0)| 0.5 * stiffness * (length(x, e) - l0).powi(2)).sum::<f64>();
+        let energy = |ti: &ThicknessInertia, x: &[Vec3], v: &[Vec3]| {
+            let lumped: f64 = v.iter().zip(&mass).map(|(u, m)| 0.5 * m * hex8::dot(*u, *u)).sum();
+            lumped + ti.kinetic_energy(x, v) + potential(x)
+        };
+        let omega = [1.6, 0.9, 0.7];
+        let x0 = mesh.coords.clone();
+        let v0: Vec<Vec3> = x0.iter().map(|&p| hex8::add(hex8::cross(omega, p), [0.0, 0.0, 0.3 * p[2]])).collect();
+        let run = |ti: &mut ThicknessInertia, turn: bool| {
+            let accel = |ti: &mut ThicknessInertia, x: &[Vec3], v: &[Vec3]| {
+                let mut a = vec![[0.0; 3]; n];
+                for (&[i, j], l0) in edges.iter().zip(&rest) {
+                    let d = hex8::sub(x[j as usize], x[i as usize]);
+                    let l = hex8::dot(d, d).sqrt();
+                    let f = hex8::scale(d, stiffness * (l - l0) / l);
+                    a[i as usize] = hex8::add(a[i as usize], hex8::scale(f, 1.0 / mass[i as usize]));
+                    a[j as usize] = hex8::sub(a[j as usize], hex8::scale(f, 1.0 / mass[j as usize]));
+                }
+                let given = if turn { v.to_vec() } else { vec![[0.0; 3]; n] };
+                ti.solve(x, &given, &mass, |_, _| true, &mut a, &mut vec![[0.0; 3]; n], &mut vec![[0.0; 3]; n]);
+                a
+            };
+            let step = |y: &[Vec3], dy: &[Vec3], h: f64| -> Vec<Vec3> { y.iter().zip(dy).map(|(&p, &q)| hex8::add(p, hex8::scale(q, h))).collect() };
+            let (mut x, mut v) = (x0.clone(), v0.clone());
+            let dt = 1e-4;
+            for _ in 0..10_000 {
+                let a1 = accel(ti, &x, &v);
+                let (x2, v2) = (step(&x, &v, 0.5 * dt), step(&v, &a1, 0.5 * dt));
+                let a2 = accel(ti, &x2, &v2);
+                let (x3, v3) = (step(&x, &v2, 0.5 * dt), step(&v, &a2, 0.5 * dt));
+                let a3 = accel(ti, &x3, &v3);
+                let (x4, v4) = (step(&x, &v3, dt), step(&v, &a3, dt));
+                let a4 = accel(ti, &x4, &v4);
+                for k in 0..n {
+                    for d in 0..3 {
+                        x[k][d] += dt / 6.0 * (v[k][d] + 2.0 * v2[k][d] + 2.0 * v3[k][d] + v4[k][d]);
+                        v[k][d] += dt / 6.0 * (a1[k][d] + 2.0 * a2[k][d] + 2.0 * a3[k][d] + a4[k][d]);
+                    }
+                }
+            }
+            (x, v)
+        };
+        let e0 = energy(&ti, &x0, &v0);
+        let (x, v) = run(&mut ti, true);
+        let with_turn = energy(&ti, &x, &v) / e0 - 1.0;
+        let (x, v) = run(&mut ti, false);
+        let without = energy(&ti, &x, &v) / e0 - 1.0;
+        println!("energy change over 1 s: {with_turn:.3e} with the turn term, {without:.3e} without");
+        assert!(with_turn.abs() < 1e-9, "{with_turn}");
+        assert!(without.abs() > 1e-3, "{without}");
+    }
 }
