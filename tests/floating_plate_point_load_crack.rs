@@ -44,34 +44,20 @@
 //! trigger: 9.136e4 and 6.039e4 N (0.661). At a ramp twice as slow (3e5 N over 8 s) the
 //! nonlocal loads were 1.3527e5 and 1.3193e5 N: the response at the load is quasi-static.
 
-use shipice::fe::element::{HourglassForm, KernelParams};
-use shipice::fe::material::{ElasticPlasticFailure, TensileResponse};
+#[path = "common/floating_ice.rs"]
+mod floating_ice;
+
+use floating_ice::{cracking_ice, k, l, young, GRAV, H, NU, PHYSICAL_KERNEL, RHO_I, RHO_W};
 use shipice::fe::mesh::{self, Mesh};
 use shipice::fe::model::{MaterialModel, Model, NodalLoad};
 use shipice::fe::nonlocal::NonlocalTrigger;
 use shipice::fe::solver::Simulation;
 use shipice::fe::water::Water;
 
-const RHO_W: f64 = 1000.0;
-const RHO_I: f64 = 910.0;
-const GRAV: f64 = 9.81;
-const NU: f64 = 0.3;
-const H: f64 = 1.0;
-const L_OVER_H: f64 = 8.0;
 const SIGMA_F: f64 = 1.5e5;
 const RADIUS: f64 = 3.0 * H;
 const P_MAX: f64 = 3.0e5;
 const RAMP: f64 = 4.0;
-
-fn l() -> f64 {
-    L_OVER_H * H
-}
-fn k() -> f64 {
-    RHO_W * GRAV
-}
-fn flexural_rigidity() -> f64 {
-    k() * l().powi(4)
-}
 
 /// ker(x) by its ascending series (Abramowitz & Stegun 9.9.12 with 9.9.10-11), for x <= 1.
 fn ker(x: f64) -> f64 {
@@ -133,23 +119,13 @@ fn model(a0: f64) -> Model {
     let top = H - RHO_I / RHO_W * H;
     let centre = mesh.nodes_where(|p| p[0].abs() < 1e-9 && p[1].abs() < 1e-9 && (p[2] - top).abs() < 1e-9);
     assert_eq!(centre.len(), 1);
-    let e = 12.0 * (1.0 - NU * NU) * flexural_rigidity() / H.powi(3);
-    let ice = ElasticPlasticFailure {
-        bulk: e / (3.0 * (1.0 - 2.0 * NU)),
-        shear: e / (2.0 * (1.0 + NU)),
-        yield_stress: 1e3 * SIGMA_F,
-        hardening: 0.0,
-        failure_strain: 10.0,
-        cutoff_pressure: -1e12,
-        tensile_strength: SIGMA_F,
-        tensile_response: TensileResponse::Separate,
-    };
+    let ice = cracking_ice(young(), 1e3 * SIGMA_F, SIGMA_F);
     let omega0 = (k() / (RHO_I * H)).sqrt();
     Model {
         mesh,
         material: MaterialModel::ElasticPlasticFailure(ice),
         density: RHO_I,
-        kernel: KernelParams { hourglass: HourglassForm::Physical, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true },
+        kernel: PHYSICAL_KERNEL,
         time_step_scale: 0.9,
         time_step_growth: shipice::fe::model::TIME_STEP_GROWTH,
         thickness_inertia: 1.0,

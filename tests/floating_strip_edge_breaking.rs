@@ -49,34 +49,21 @@
 //! a face (`ice.crack_speed`, `fe::crack_release`) the same strips break once, through the
 //! thickness at the peak, on both meshes: `check_release` below asserts that.
 
+#[path = "common/floating_ice.rs"]
+mod floating_ice;
+
+use floating_ice::{cracking_ice, k, l, young, GRAV, H, PHYSICAL_KERNEL, RHO_I, RHO_W};
 use shipice::fe::crack_release::CrackRelease;
-use shipice::fe::element::{HourglassForm, KernelParams};
-use shipice::fe::material::{ElasticPlasticFailure, TensileResponse};
 use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, NodalLoad, VelocityBc};
 use shipice::fe::nonlocal::NonlocalTrigger;
 use shipice::fe::solver::Simulation;
 use shipice::fe::water::Water;
 
-const RHO_W: f64 = 1000.0;
-const RHO_I: f64 = 910.0;
-const GRAV: f64 = 9.81;
-const NU: f64 = 0.3;
-const H: f64 = 1.0;
-const L_OVER_H: f64 = 8.0;
 const SIGMA_F: f64 = 5.0e4;
 const RAMP: f64 = 5.0;
 const END: f64 = 10.0;
 
-fn l() -> f64 {
-    L_OVER_H * H
-}
-fn k() -> f64 {
-    RHO_W * GRAV
-}
-fn d() -> f64 {
-    k() * l().powi(4)
-}
 fn beta() -> f64 {
     1.0 / (2f64.sqrt() * l())
 }
@@ -91,25 +78,6 @@ fn peak_station() -> f64 {
     std::f64::consts::FRAC_PI_4 / beta()
 }
 
-/// Physical hourglass form (each brick's own bending, sampled at its corners), default bulk
-/// viscosity.
-const PHYSICAL_KERNEL: KernelParams = KernelParams { hourglass: HourglassForm::Physical, hourglass_coefficient: 0.1, q_quadratic: 1.5, q_linear: 0.06, erode_failed: true };
-
-/// Elastic-plastic ice of Young's modulus `e` (nu = NU) with the discrete crack at
-/// `tensile_strength`, yielding at `yield_stress`, no failure strain or cut-off in reach.
-fn cracking_ice(e: f64, yield_stress: f64, tensile_strength: f64) -> ElasticPlasticFailure {
-    ElasticPlasticFailure {
-        bulk: e / (3.0 * (1.0 - 2.0 * NU)),
-        shear: e / (2.0 * (1.0 + NU)),
-        yield_stress,
-        hardening: 0.0,
-        failure_strain: 10.0,
-        cutoff_pressure: -1e12,
-        tensile_strength,
-        tensile_response: TensileResponse::Separate,
-    }
-}
-
 fn model(layers: usize, q: f64) -> Model {
     let a = H / layers as f64;
     let n = (6.0 * l() / a).round() as usize;
@@ -118,7 +86,7 @@ fn model(layers: usize, q: f64) -> Model {
     let top = H - draught;
     let edge = mesh.nodes_where(|p| p[0].abs() < 1e-9 && (p[2] - top).abs() < 1e-9);
     let all = mesh.nodes_where(|_| true);
-    let ice = cracking_ice(12.0 * (1.0 - NU * NU) * d() / H.powi(3), 1e3 * SIGMA_F, SIGMA_F);
+    let ice = cracking_ice(young(), 1e3 * SIGMA_F, SIGMA_F);
     let omega0 = (k() / (RHO_I * H)).sqrt();
     let per_node = q * a / edge.len() as f64;
     Model {

@@ -482,6 +482,19 @@ mod tests {
         assert!((ti.kinetic_energy(&mesh.coords, &stretch) - 0.5 * gammas * 0.25).abs() < 1e-12);
     }
 
+    /// A free column of two 0.8 x 0.8 x 0.5 m bricks of 300 kg centred on the origin, its lumped
+    /// nodal masses and its added inertia at s = 8.
+    fn spinning_column() -> (crate::fe::mesh::Mesh, Vec<f64>, ThicknessInertia) {
+        let mesh = crate::fe::mesh::block([-0.4, -0.4, -0.5], [0.8, 0.8, 1.0], [1, 1, 2]).unwrap();
+        let element_mass = vec![300.0, 300.0];
+        let mut mass = vec![0.0; mesh.n_nodes()];
+        for (h, m) in mesh.hexes.iter().zip(&element_mass) {
+            h.iter().for_each(|&k| mass[k as usize] += m / 8.0);
+        }
+        let ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
+        (mesh, mass, ti)
+    }
+
     /// A column of two bricks spinning rigidly at omega (tilted axis through its centre), its
     /// lumped accelerations the exact centripetal ones omega x (omega x r): the added inertia
     /// changes none of them (each edge's inertial force gamma (e . da + de/dt . dv) is zero).
@@ -489,14 +502,8 @@ mod tests {
     /// accelerations changed by up to 1.3 m/s^2 here (omega 2 rad/s, L 0.5 m, s = 8).
     #[test]
     fn a_spinning_column_keeps_its_rigid_accelerations() {
-        let mesh = crate::fe::mesh::block([-0.4, -0.4, -0.5], [0.8, 0.8, 1.0], [1, 1, 2]).unwrap();
+        let (mesh, mass, mut ti) = spinning_column();
         let n = mesh.n_nodes();
-        let element_mass = vec![300.0, 300.0];
-        let mut mass = vec![0.0; n];
-        for (h, m) in mesh.hexes.iter().zip(&element_mass) {
-            h.iter().for_each(|&k| mass[k as usize] += m / 8.0);
-        }
-        let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
         let omega = [1.6, 0.9, 0.7];
         let x = mesh.coords.clone();
         let v: Vec<Vec3> = x.iter().map(|&p| hex8::cross(omega, p)).collect();
@@ -524,14 +531,8 @@ mod tests {
     /// of itself (measured -1.7e-2).
     #[test]
     fn a_spinning_stretching_column_keeps_its_energy() {
-        let mesh = crate::fe::mesh::block([-0.4, -0.4, -0.5], [0.8, 0.8, 1.0], [1, 1, 2]).unwrap();
+        let (mesh, mass, mut ti) = spinning_column();
         let n = mesh.n_nodes();
-        let element_mass = vec![300.0, 300.0];
-        let mut mass = vec![0.0; n];
-        for (h, m) in mesh.hexes.iter().zip(&element_mass) {
-            h.iter().for_each(|&k| mass[k as usize] += m / 8.0);
-        }
-        let mut ti = ThicknessInertia::new(8.0, &mesh.hexes, &element_mass, &[true, true], &mass, |_, _| true);
         let edges = ti.edges.clone();
         let length = |x: &[Vec3], [i, j]: [u32; 2]| {
             let d = hex8::sub(x[j as usize], x[i as usize]);
