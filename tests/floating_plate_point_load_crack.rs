@@ -47,12 +47,11 @@
 #[path = "common/floating_ice.rs"]
 mod floating_ice;
 
-use floating_ice::{cracking_ice, k, l, young, GRAV, H, NU, PHYSICAL_KERNEL, RHO_I, RHO_W};
+use floating_ice::{floating_model, l, H, NU, RHO_I, RHO_W};
 use shipice::fe::mesh::{self, Mesh};
-use shipice::fe::model::{MaterialModel, Model, NodalLoad};
+use shipice::fe::model::{Model, NodalLoad};
 use shipice::fe::nonlocal::NonlocalTrigger;
 use shipice::fe::solver::Simulation;
-use shipice::fe::water::Water;
 
 const SIGMA_F: f64 = 1.5e5;
 const RADIUS: f64 = 3.0 * H;
@@ -119,23 +118,7 @@ fn model(a0: f64) -> Model {
     let top = H - RHO_I / RHO_W * H;
     let centre = mesh.nodes_where(|p| p[0].abs() < 1e-9 && p[1].abs() < 1e-9 && (p[2] - top).abs() < 1e-9);
     assert_eq!(centre.len(), 1);
-    let ice = cracking_ice(young(), 1e3 * SIGMA_F, SIGMA_F);
-    let omega0 = (k() / (RHO_I * H)).sqrt();
-    Model {
-        mesh,
-        material: MaterialModel::ElasticPlasticFailure(ice),
-        density: RHO_I,
-        kernel: PHYSICAL_KERNEL,
-        time_step_scale: 0.9,
-        time_step_growth: shipice::fe::model::TIME_STEP_GROWTH,
-        thickness_inertia: 1.0,
-        gravity: [0.0, 0.0, -GRAV],
-        water: Some(Water { density: RHO_W, level: 0.0, gravity: GRAV, drag_coefficient: 0.0 }),
-        velocity_bcs: Vec::new(),
-        loads: vec![NodalLoad { name: "P".into(), nodes: centre, force_per_node: [0.0, 0.0, -P_MAX], ramp_time: RAMP }],
-        mass_damping: 2.0 * omega0,
-        initial_velocity: [0.0; 3],
-    }
+    floating_model(mesh, SIGMA_F, Vec::new(), vec![NodalLoad { name: "P".into(), nodes: centre, force_per_node: [0.0, 0.0, -P_MAX], ramp_time: RAMP }])
 }
 
 /// The load when the first face opens, with the local trigger (`radius` None) or the nonlocal.

@@ -52,13 +52,12 @@
 #[path = "common/floating_ice.rs"]
 mod floating_ice;
 
-use floating_ice::{cracking_ice, k, l, young, GRAV, H, PHYSICAL_KERNEL, RHO_I, RHO_W};
+use floating_ice::{cracking_ice, floating_model, k, l, H, PHYSICAL_KERNEL, RHO_I, RHO_W};
 use shipice::fe::crack_release::CrackRelease;
 use shipice::fe::mesh;
 use shipice::fe::model::{MaterialModel, Model, NodalLoad, VelocityBc};
 use shipice::fe::nonlocal::NonlocalTrigger;
 use shipice::fe::solver::Simulation;
-use shipice::fe::water::Water;
 
 const SIGMA_F: f64 = 5.0e4;
 const RAMP: f64 = 5.0;
@@ -86,24 +85,13 @@ fn model(layers: usize, q: f64) -> Model {
     let top = H - draught;
     let edge = mesh.nodes_where(|p| p[0].abs() < 1e-9 && (p[2] - top).abs() < 1e-9);
     let all = mesh.nodes_where(|_| true);
-    let ice = cracking_ice(young(), 1e3 * SIGMA_F, SIGMA_F);
-    let omega0 = (k() / (RHO_I * H)).sqrt();
     let per_node = q * a / edge.len() as f64;
-    Model {
+    floating_model(
         mesh,
-        material: MaterialModel::ElasticPlasticFailure(ice),
-        density: RHO_I,
-        kernel: PHYSICAL_KERNEL,
-        time_step_scale: 0.9,
-        time_step_growth: shipice::fe::model::TIME_STEP_GROWTH,
-        thickness_inertia: 1.0,
-        gravity: [0.0, 0.0, -GRAV],
-        water: Some(Water { density: RHO_W, level: 0.0, gravity: GRAV, drag_coefficient: 0.0 }),
-        velocity_bcs: vec![VelocityBc { name: "plane strain".into(), nodes: all, components: [false, true, false], velocity: [0.0; 3], ramp_time: 0.0 }],
-        loads: vec![NodalLoad { name: "edge".into(), nodes: edge, force_per_node: [0.0, 0.0, -per_node], ramp_time: RAMP }],
-        mass_damping: 2.0 * omega0,
-        initial_velocity: [0.0; 3],
-    }
+        SIGMA_F,
+        vec![VelocityBc { name: "plane strain".into(), nodes: all, components: [false, true, false], velocity: [0.0; 3], ramp_time: 0.0 }],
+        vec![NodalLoad { name: "edge".into(), nodes: edge, force_per_node: [0.0, 0.0, -per_node], ramp_time: RAMP }],
+    )
 }
 
 struct Outcome {

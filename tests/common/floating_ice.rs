@@ -6,6 +6,9 @@
 
 use shipice::fe::element::{HourglassForm, KernelParams};
 use shipice::fe::material::{ElasticPlasticFailure, TensileResponse};
+use shipice::fe::mesh::Mesh;
+use shipice::fe::model::{MaterialModel, Model, NodalLoad, VelocityBc};
+use shipice::fe::water::Water;
 
 pub const RHO_W: f64 = 1000.0;
 pub const RHO_I: f64 = 910.0;
@@ -47,5 +50,27 @@ pub fn cracking_ice(e: f64, yield_stress: f64, tensile_strength: f64) -> Elastic
         cutoff_pressure: -1e12,
         tensile_strength,
         tensile_response: TensileResponse::Separate,
+    }
+}
+
+/// The ice on `mesh` floating on the buoyancy water under gravity, cracking at `sigma_f` and
+/// yielding at 1e3 sigma_f, with the supports and loads given and mass damping 2 omega0,
+/// omega0 = sqrt(k / (rho_i h)) the lowest mode of a plate on a Winkler base
+/// (`hertz_floating_plate.rs`).
+pub fn floating_model(mesh: Mesh, sigma_f: f64, velocity_bcs: Vec<VelocityBc>, loads: Vec<NodalLoad>) -> Model {
+    Model {
+        mesh,
+        material: MaterialModel::ElasticPlasticFailure(cracking_ice(young(), 1e3 * sigma_f, sigma_f)),
+        density: RHO_I,
+        kernel: PHYSICAL_KERNEL,
+        time_step_scale: 0.9,
+        time_step_growth: shipice::fe::model::TIME_STEP_GROWTH,
+        thickness_inertia: 1.0,
+        gravity: [0.0, 0.0, -GRAV],
+        water: Some(Water { density: RHO_W, level: 0.0, gravity: GRAV, drag_coefficient: 0.0 }),
+        velocity_bcs,
+        loads,
+        mass_damping: 2.0 * (k() / (RHO_I * H)).sqrt(),
+        initial_velocity: [0.0; 3],
     }
 }
