@@ -4,7 +4,9 @@
 Reads results.h5 (/time_history/data with its `columns` attribute) from a run directory and
 prints, per bin of --bin seconds, the means of the ice resistance R = -hull_force_x, of its bow
 part (-hull_bow_force_x; the rest of the hull is R minus it, docs/fe-model.md "Resistance"),
-of the vertical force hull_force_z, and the opened faces and split nodes of the discrete cracks
+of the lateral force hull_force_y and of its magnitude |hull_force_y| (a symmetric hull on
+a symmetric sheet has no mean lateral force; |Fy| far above |mean Fy| says the bow is loaded
+on one side at a time), of the vertical force hull_force_z, and the opened faces and split nodes of the discrete cracks
 at the bin's end. Means are weighted by the time each history row stands for (the interval to
 the previous row), as summary.json's window means are. With a 5 s bin the table shows how far a
 run is from a steady state: fragmentation makes the force chaotic, and one window's mean is
@@ -34,8 +36,8 @@ def main():
     weight = np.diff(t, prepend=t[0])
     total = -col["hull_force_x"]
     bow = -col["hull_bow_force_x"]
-    print("| bin (s) | R mean (kN) | bow (kN) | rest (kN) | Fz mean (kN) | opened faces | split nodes |")
-    print("|---|---|---|---|---|---|---|")
+    print("| bin (s) | R mean (kN) | bow (kN) | rest (kN) | Fy mean (kN) | abs(Fy) mean (kN) | Fz mean (kN) | opened faces | split nodes |")
+    print("|---|---|---|---|---|---|---|---|---|")
     start = 0.0
     while start < t[-1]:
         rows = (t > start) & (t <= start + args.bin)
@@ -45,7 +47,8 @@ def main():
             last = np.flatnonzero(rows)[-1]
             print(
                 f"| {start:g}-{min(start + args.bin, t[-1]):g} | {mean(total):.0f} | {mean(bow):.0f} | "
-                f"{mean(total - bow):.0f} | {mean(col['hull_force_z']):.0f} | "
+                f"{mean(total - bow):.0f} | {mean(col['hull_force_y']):.0f} | {mean(np.abs(col['hull_force_y'])):.0f} | "
+                f"{mean(col['hull_force_z']):.0f} | "
                 f"{col['opened_faces'][last]:.0f} | {col['split_nodes'][last]:.0f} |"
             )
         start += args.bin
