@@ -31,7 +31,7 @@ def frame_nearest(f, time):
     return min(names, key=lambda n: abs(f["frames"][n].attrs["time"] - time))
 
 
-def split_bricks(np, base, hexes):
+def split_bricks(base, hexes):
     """Bricks that hold at least one node other than their reference nodes."""
     return (hexes != base).any(axis=1)
 
@@ -67,7 +67,7 @@ def main():
         alive = fr["alive"][()].astype(bool)
         t = fr.attrs["time"]
     centre = x0[base].mean(axis=1)
-    split = split_bricks(np, base, hexes)
+    split = split_bricks(base, hexes)
     (x_lo, y_lo), (x_hi, y_hi) = x0[:, :2].min(axis=0), x0[:, :2].max(axis=0)
     xs = np.arange(x_lo, x_hi + args.cell, args.cell)
     ys = np.arange(y_lo, y_hi + args.cell, args.cell)
