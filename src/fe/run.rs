@@ -195,12 +195,12 @@ fn drive(
             save_checkpoint(loaded, out_dir, &sim, &rec, &schedule, &mut log)?;
         }
         if progress && last_report.elapsed().as_secs_f64() > 1.0 {
-            report_progress(sim.time, end, wall.elapsed().as_secs_f64());
+            report_progress(sim.time, resumed_from.unwrap_or(0.0), end, wall.elapsed().as_secs_f64());
             last_report = Instant::now();
         }
     }
     if progress {
-        report_progress(sim.time, end, wall.elapsed().as_secs_f64());
+        report_progress(sim.time, resumed_from.unwrap_or(0.0), end, wall.elapsed().as_secs_f64());
         eprintln!();
     }
     let interrupted = failure.is_none() && STOP_REQUESTED.load(Ordering::SeqCst);
@@ -270,10 +270,17 @@ fn reduced_beside(loaded: &LoadedCase, out_dir: &Path) -> serde_json::Value {
     }
 }
 
-fn report_progress(t: f64, end: f64, elapsed: f64) {
+/// The percentage is of the whole run; the ETA extrapolates this process's rate, from the time
+/// it started at (`start`, the checkpoint's time after a resume), to `end`.
+fn report_progress(t: f64, start: f64, end: f64, elapsed: f64) {
     let frac = (t / end).clamp(0.0, 1.0);
-    let eta = if frac > 0.0 { elapsed * (1.0 - frac) / frac } else { f64::NAN };
+    let eta = eta_s(t, start, end, elapsed);
     eprint!("\r  t = {t:.4} s of {end:.4} s ({:5.1} %), elapsed {elapsed:.1} s, ETA {eta:.1} s   ", 100.0 * frac);
+}
+
+/// Seconds of wall left at the rate of this process so far (NaN before it has advanced).
+fn eta_s(t: f64, start: f64, end: f64, elapsed: f64) -> f64 {
+    if t > start { elapsed * (end - t).max(0.0) / (t - start) } else { f64::NAN }
 }
 
 fn summary(
@@ -400,4 +407,19 @@ fn body_pressure_area(rec: &Recorder, name: &str, velocity: [f64; 3]) -> Option<
         .map(|k| (travel[k] - travel[first], -(fx[k] * dir[0] + fy[k] * dir[1] + fz[k] * dir[2]), area[k]))
         .collect();
     Some(crate::fe::pressure_area::binned(&samples, 0.05))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::eta_s;
+
+    /// A resumed run's ETA is its own rate times what is left: resumed at 60 s, at 70 s after
+    /// 100 s of wall, 10 s to go take 100 s more (dividing by the whole run's fraction, 70/80,
+    /// gave 14 s, the bug this replaces).
+    #[test]
+    fn eta_of_a_resumed_run_uses_its_own_rate() {
+        assert!((eta_s(70.0, 60.0, 80.0, 100.0) - 100.0).abs() < 1e-12);
+        assert!((eta_s(40.0, 0.0, 80.0, 100.0) - 100.0).abs() < 1e-12);
+        assert!(eta_s(60.0, 60.0, 80.0, 0.0).is_nan());
+    }
 }
