@@ -5,7 +5,8 @@
 //! plus nodes whose elements have all eroded: their mass remains and keeps interacting
 //! (LS-DYNA MAT_013 remark, fe-algorithms.md section 1.2). A node inside a rigid body's closed
 //! surface is pushed out along the direction to its closest surface point with
-//! f_n = k d (d = penetration depth).
+//! f_n = k d (d = penetration depth); near a convex edge, along the blend of the faces'
+//! normals there (`EDGE_BLEND`), so that a node on the edge's bisector is pushed along it.
 //!
 //! Penalty stiffness (fe-algorithms.md section 3):
 //! - `Mass`: k = f m / dt0^2 (LS-DYNA SOFT=1-like with DTSTIF = 0, i.e. the initial time step
@@ -49,7 +50,7 @@ use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
 use rayon::prelude::*;
 
-use crate::fe::hex8::{add, dot, sub, Vec3};
+use crate::fe::hex8::{add, cross, dot, sub, Vec3};
 use crate::fe::rigid::RigidBody;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -248,17 +249,84 @@ fn project_node(body: &RigidBody, search_depth: f64, local: Vec3) -> (Option<(f6
         Some((proj, (tri, _))) if proj.is_inside => {
             let to_surface = [proj.point.x - q.x, proj.point.y - q.y, proj.point.z - q.z];
             let depth = dot(to_surface, to_surface).sqrt();
-            let normal = if depth > 1e-12 {
-                to_surface.map(|a| a / depth)
-            } else {
-                let nrm = body.surface.triangle(tri).normal().unwrap_or(Vector::Z);
-                [nrm.x, nrm.y, nrm.z]
+            let normal = match edge_blended_normal(body, local, depth, search_depth * EDGE_BLEND) {
+                Some(n) => n,
+                None if depth > 1e-12 => to_surface.map(|a| a / depth),
+                None => {
+                    let nrm = body.surface.triangle(tri).normal().unwrap_or(Vector::Z);
+                    [nrm.x, nrm.y, nrm.z]
+                }
             };
             (Some((depth, normal, [proj.point.x, proj.point.y, proj.point.z])), Clearance::NONE)
         }
         Some((proj, _)) => (None, Clearance::at(local, distance(proj.point, q))),
         None => (None, Clearance::measure(body, search_depth, local)),
     }
+}
+
+/// Width of the band, as a fraction of the search depth, in which a node inside a body near a
+/// convex edge (the stem line of a hull, the tip of a cone) is pushed along the blend of the
+/// faces around it rather than along the closest one alone.
+///
+/// Why: inside a convex wedge the closest face jumps from one flank to the other on the
+/// bisector, so a node on it (an ice sheet's node line on y = 0 meeting the stem) is pushed
+/// out through one flank, the side picked by round-off: a lateral force sin(alpha_e) / cos
+/// times the longitudinal one that a symmetric hull and sheet cannot produce, and that splits
+/// the sheet along the path at first contact (validation/uikku_level_ice/README.md, session 29:
+/// Fy 679 kN at R 340 kN, one node). Blending the flanks' normals by how near each is to the
+/// closest makes the push continuous across the bisector; the lateral force then grows with the
+/// offset at the rate F sin(alpha) / (EDGE_BLEND search_depth), far below the ice's own lateral
+/// stiffness at a node (E times an element length, GN/m), so the node on the bisector stays
+/// there and is pushed straight out along it. A tenth of the search depth (5 cm for the Uikku
+/// sheets) is a round-off-free width that no flat region notices (module tests).
+const EDGE_BLEND: f64 = 0.1;
+
+/// The push direction of a node at `q` (body frame) inside the body: the faces whose plane it
+/// is behind with its foot inside them, within `band` of the shallowest of them, weighted by
+/// 1 - (s - s_min) / band (s: the node's distance behind the face's plane), summed and
+/// normalised. None when no face has the node's foot inside it (the closest point is on an
+/// edge or vertex of a concave region: the caller keeps the direction to it).
+fn edge_blended_normal(body: &RigidBody, q: Vec3, depth: f64, band: f64) -> Option<Vec3> {
+    let mesh = &body.surface;
+    // A face with the foot inside it is as far from q as q is behind its plane, so the faces
+    // within the depth and the band lie in this box.
+    let reach = depth + band;
+    let aabb = parry3d_f64::bounding_volume::Aabb::from_half_extents(Vector::new(q[0], q[1], q[2]), Vector::splat(reach));
+    let mut behind: Vec<(f64, Vec3)> = Vec::new();
+    for t in mesh.bvh().intersect_aabb(&aabb) {
+        let tri = mesh.triangle(t);
+        let [a, b, c] = [tri.a, tri.b, tri.c].map(|p| [p.x, p.y, p.z]);
+        let n = cross(sub(b, a), sub(c, a));
+        let len = dot(n, n).sqrt();
+        if len == 0.0 {
+            continue;
+        }
+        let n = n.map(|k| k / len);
+        let s = -dot(sub(q, a), n);
+        if (0.0..=reach).contains(&s) && foot_inside(add(q, n.map(|k| k * s)), [a, b, c], n) {
+            behind.push((s, n));
+        }
+    }
+    let s_min = behind.iter().map(|f| f.0).fold(f64::INFINITY, f64::min);
+    if !s_min.is_finite() {
+        return None;
+    }
+    let sum = behind.iter().fold([0.0; 3], |acc, &(s, n)| {
+        let w = (1.0 - (s - s_min) / band).clamp(0.0, 1.0);
+        add(acc, n.map(|k| k * w))
+    });
+    let len = dot(sum, sum).sqrt();
+    (len > 0.0).then(|| sum.map(|k| k / len))
+}
+
+/// Whether the point `p` of the plane of triangle `t` (unit normal `n`) lies in the triangle,
+/// its edges included up to round-off.
+fn foot_inside(p: Vec3, t: [Vec3; 3], n: Vec3) -> bool {
+    (0..3).all(|i| {
+        let (a, b) = (t[i], t[(i + 1) % 3]);
+        let e = sub(b, a);
+        dot(cross(e, sub(p, a)), n) >= -1e-12 * dot(e, e)
+    })
 }
 
 fn distance(a: Vector, b: Vector) -> f64 {
@@ -485,8 +553,63 @@ pub fn rigid_vertices_on_faces(
 
 #[cfg(test)]
 mod tests {
-    use super::{project_node, pushing_depth, Clearance, Revealed, CLEARANCE_SKIN};
+    use super::{project_node, pushing_depth, Clearance, Revealed, CLEARANCE_SKIN, EDGE_BLEND};
     use crate::fe::rigid::RigidBody;
+
+    /// A prism whose cross-section is a wedge of half-angle `alpha` with its edge on the z
+    /// axis, pointing along +x, 2 m long and 2 m high.
+    fn wedge(alpha: f64) -> RigidBody {
+        let (l, w) = (2.0, 2.0 * alpha.tan());
+        let v = vec![[0.0, 0.0, -1.0], [-l, w, -1.0], [-l, -w, -1.0], [0.0, 0.0, 1.0], [-l, w, 1.0], [-l, -w, 1.0]];
+        let t = vec![[0, 2, 1], [3, 4, 5], [0, 1, 4], [0, 4, 3], [0, 3, 5], [0, 5, 2], [1, 2, 5], [1, 5, 4]];
+        RigidBody::from_triangles("wedge", &v, t, [0.0; 3]).unwrap()
+    }
+
+    /// Inside a convex wedge the push is the bisector's on the bisector, odd in the offset
+    /// from it and continuous across it, and the closer flank's own normal once the node is
+    /// farther from the bisector than the band (hand geometry: a point at distance r from the
+    /// edge and offset y from the bisector is behind the flanks' planes by
+    /// s = r sin(alpha) -+ y cos(alpha)). Without the blend the bisector gives a flank's normal,
+    /// (sin(alpha), +-cos(alpha), 0).
+    #[test]
+    fn wedge_pushes_along_its_bisector_and_blends_continuously() {
+        let alpha = 21f64.to_radians();
+        let body = wedge(alpha);
+        let depth = 0.5;
+        let band = EDGE_BLEND * depth;
+        let normal = |y: f64| project_node(&body, depth, [-0.3, y, 0.0]).0.expect("inside, within the depth").1;
+        let on = normal(0.0);
+        assert!((on[0] - 1.0).abs() < 1e-12 && on[1].abs() < 1e-12 && on[2].abs() < 1e-12, "{on:?}");
+        let mut last = -1.0;
+        for k in -20..=20 {
+            let y = k as f64 * 0.004;
+            let (a, b) = (normal(y), normal(-y));
+            assert!((a[1] + b[1]).abs() < 1e-12 && (a[0] - b[0]).abs() < 1e-12, "not odd at {y}: {a:?} {b:?}");
+            assert!(a[1] >= last - 1e-12, "not monotone at {y}");
+            last = a[1];
+        }
+        // The blend ends where the flanks' depths differ by the band: 2 y cos(alpha) = band.
+        let y_out = 0.51 * band / alpha.cos();
+        let flank = normal(y_out);
+        assert!((flank[0] - alpha.sin()).abs() < 1e-12 && (flank[1] - alpha.cos()).abs() < 1e-12, "{flank:?}");
+        let y_in = 0.4 * band / alpha.cos();
+        let blended = normal(y_in);
+        assert!(blended[1] > 0.0 && blended[1] < alpha.cos() - 0.01, "{blended:?}");
+    }
+
+    /// Behind one face away from its edges, and behind the flat top: the face's own normal.
+    #[test]
+    fn flat_face_push_is_its_normal() {
+        let alpha = 21f64.to_radians();
+        let body = wedge(alpha);
+        let top = project_node(&body, 0.5, [-1.5, 0.1, 0.9]).0.unwrap().1;
+        assert!(top[0].abs() < 1e-12 && top[1].abs() < 1e-12 && (top[2] - 1.0).abs() < 1e-12, "{top:?}");
+        // On the +y flank near its middle, 0.05 m in: the foot of the point is (-1, tan(a), 0).
+        let foot = [-1.0, alpha.tan(), 0.0];
+        let q = [foot[0] - 0.05 * alpha.sin(), foot[1] - 0.05 * alpha.cos(), 0.0];
+        let (d, n, _) = project_node(&body, 0.5, q).0.unwrap();
+        assert!((d - 0.05).abs() < 1e-12 && (n[0] - alpha.sin()).abs() < 1e-12 && (n[1] - alpha.cos()).abs() < 1e-12, "{d} {n:?}");
+    }
 
     /// The clearance hides no contact: a node that has moved less than its clearance since it
     /// was measured is not in the contact band, for points all around a box (outside,
