@@ -2,7 +2,7 @@
 //! into an ice block centred on its path, with a line of nodes on the centreline y = 0 that
 //! the stem line meets first. Inside the stem's wedge the closest hull face jumps from one
 //! flank to the other on the bisector; pushing a node out through one of them gives a lateral
-//! force of sin/cos of the entrance angle times the longitudinal one, the side picked by
+//! force of 1 / tan(entrance angle) times the longitudinal one, the side picked by
 //! round-off (validation/uikku_level_ice/README.md, session 29). The contact blends the
 //! flanks' normals near a convex edge (`fe::contact`, EDGE_BLEND), so the lateral force on
 //! the hull must stay a small fraction of the longitudinal force.

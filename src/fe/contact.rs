@@ -270,14 +270,14 @@ fn project_node(body: &RigidBody, search_depth: f64, local: Vec3) -> (Option<(f6
 ///
 /// Why: inside a convex wedge the closest face jumps from one flank to the other on the
 /// bisector, so a node on it (an ice sheet's node line on y = 0 meeting the stem) is pushed
-/// out through one flank, the side picked by round-off: a lateral force sin(alpha_e) / cos
-/// times the longitudinal one that a symmetric hull and sheet cannot produce, and that splits
-/// the sheet along the path at first contact (validation/uikku_level_ice/README.md, session 29:
-/// Fy 679 kN at R 340 kN, one node). Blending the flanks' normals by how near each is to the
-/// closest makes the push continuous across the bisector; the lateral force then grows with the
-/// offset at the rate F sin(alpha) / (EDGE_BLEND search_depth), far below the ice's own lateral
-/// stiffness at a node (E times an element length, GN/m), so the node on the bisector stays
-/// there and is pushed straight out along it. A tenth of the search depth (5 cm for the Uikku
+/// out through one flank, the side picked by round-off: a lateral force 1 / tan(alpha_e) times
+/// the longitudinal one (2.6 for the Uikku's 21 deg), which a symmetric hull and sheet cannot
+/// produce (validation/uikku_level_ice/README.md, session 29: Fy 679 kN at R 340 kN, one
+/// node). Blending the flanks' normals by how near each is to the closest makes the push
+/// continuous across the bisector; the lateral force then grows with the offset at a rate of
+/// about F / (EDGE_BLEND search_depth), far below the ice's own lateral stiffness at a node
+/// (E times an element length, GN/m), so the node on the bisector stays there and is pushed
+/// straight out along it. A tenth of the search depth (5 cm for the Uikku
 /// sheets) is a round-off-free width that no flat region notices (module tests).
 const EDGE_BLEND: f64 = 0.1;
 
