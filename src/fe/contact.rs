@@ -50,7 +50,7 @@ use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQueryWithLocation;
 use rayon::prelude::*;
 
-use crate::fe::hex8::{add, cross, dot, sub, Vec3};
+use crate::fe::hex8::{add, dot, sub, Vec3};
 use crate::fe::rigid::RigidBody;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -295,15 +295,8 @@ fn edge_blended_normal(body: &RigidBody, q: Vec3, depth: f64, band: f64) -> Opti
     let mut behind: Vec<(f64, Vec3)> = Vec::new();
     for t in mesh.bvh().intersect_aabb(&aabb) {
         let tri = mesh.triangle(t);
-        let [a, b, c] = [tri.a, tri.b, tri.c].map(|p| [p.x, p.y, p.z]);
-        let n = cross(sub(b, a), sub(c, a));
-        let len = dot(n, n).sqrt();
-        if len == 0.0 {
-            continue;
-        }
-        let n = n.map(|k| k / len);
-        let s = -dot(sub(q, a), n);
-        if (0.0..=reach).contains(&s) && foot_inside(add(q, n.map(|k| k * s)), [a, b, c], n) {
+        let corners = [tri.a, tri.b, tri.c].map(|p| [p.x, p.y, p.z]);
+        if let Some((s, _, n)) = crate::fe::self_contact::behind_triangle(q, corners, reach, FOOT_TOLERANCE) {
             behind.push((s, n));
         }
     }
@@ -319,15 +312,10 @@ fn edge_blended_normal(body: &RigidBody, q: Vec3, depth: f64, band: f64) -> Opti
     (len > 0.0).then(|| sum.map(|k| k / len))
 }
 
-/// Whether the point `p` of the plane of triangle `t` (unit normal `n`) lies in the triangle,
-/// its edges included up to round-off.
-fn foot_inside(p: Vec3, t: [Vec3; 3], n: Vec3) -> bool {
-    (0..3).all(|i| {
-        let (a, b) = (t[i], t[(i + 1) % 3]);
-        let e = sub(b, a);
-        dot(cross(e, sub(p, a)), n) >= -1e-12 * dot(e, e)
-    })
-}
+/// Barycentric tolerance of the foot-inside test of `edge_blended_normal`: round-off only (a
+/// node whose foot is on an edge shared by two faces of one plane counts for both, with the
+/// same normal).
+const FOOT_TOLERANCE: f64 = 1e-9;
 
 fn distance(a: Vector, b: Vector) -> f64 {
     (a - b).length()
