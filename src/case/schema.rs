@@ -511,6 +511,12 @@ pub struct SheetScenario {
     pub width: Option<f64>,
     /// Distance from the ice edge to the foremost hull point in the ice's depth band at t = 0, m.
     pub bow_gap: f64,
+    /// How far the hull starts forward of that position, m (0: before the ice edge). With
+    /// `bow_in_ice` > 0 the stem starts `bow_in_ice - bow_gap` into the sheet, in a notch of the
+    /// hull's shape: the bricks with a node inside the hull or within `bow_gap` of it are left
+    /// out (`fe::scenario::notch`), so that a slow run has the whole bow in the ice from the
+    /// start instead of after the bow's length of travel (50 m for the Uikku).
+    pub bow_in_ice: f64,
     /// Far end and outer sides of the sheet: fixed in the horizontal plane, or free.
     pub far_edges: FarEdges,
     /// Ratio of successive in-plane element sizes outside the refined core (the hull's path
@@ -531,7 +537,7 @@ pub struct SheetScenario {
 
 impl Default for SheetScenario {
     fn default() -> Self {
-        Self { length: None, width: None, bow_gap: 0.05, far_edges: FarEdges::default(), growth: 1.2, max_element_size: None, thickness_inertia: 8.0 }
+        Self { length: None, width: None, bow_gap: 0.05, bow_in_ice: 0.0, far_edges: FarEdges::default(), growth: 1.2, max_element_size: None, thickness_inertia: 8.0 }
     }
 }
 

@@ -185,6 +185,7 @@ fn ranges(case: &Case) -> Vec<Range> {
         ("fe.cone.speed", fe.cone.speed, Ge(0.0), Hi::Any, "m/s"),
         ("fe.cone.plate_size", fe.cone.plate_size, Gt(0.0), Hi::Any, "m"),
         ("fe.sheet.bow_gap", fe.sheet.bow_gap, Ge(0.0), Hi::Any, "m"),
+        ("fe.sheet.bow_in_ice", fe.sheet.bow_in_ice, Ge(0.0), Le(1e4), "m"),
         // 1.5 at most: beyond that it is a jump in size, not a grading (docs/fe-model.md "Ship in ice").
         ("fe.sheet.growth", fe.sheet.growth, Ge(1.0), Le(1.5), ""),
         // Beyond 16 the step gains nothing more (the in-plane modes set it) and the thickness

@@ -307,8 +307,9 @@ fn diagonal_to_z() -> [[f64; 3]; 3] {
     })
 }
 
-/// The sub-mesh of the listed elements with its used nodes renumbered in order.
-fn compact(mesh: &Mesh, keep: &[usize]) -> Mesh {
+/// The sub-mesh of the listed elements with its used nodes renumbered in order (node and
+/// element sets are not carried).
+pub(crate) fn compact(mesh: &Mesh, keep: &[usize]) -> Mesh {
     let mut new_id = vec![u32::MAX; mesh.n_nodes()];
     for &e in keep {
         for &n in &mesh.hexes[e] {

@@ -5,6 +5,7 @@
 //! accumulated each step.
 
 use parry3d_f64::math::Vector;
+use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
 
 use crate::fe::hex8::{add, cross, dot, sub, Vec3};
@@ -108,6 +109,17 @@ impl RigidBody {
     /// Whether a body-frame point lies on the bow part of the surface (`bow_from_x`).
     pub fn on_bow(&self, local: Vec3) -> bool {
         self.bow_from_x.is_some_and(|x| local[0] >= x)
+    }
+
+    /// Whether the world point `x` lies inside the body or outside within `gap` of its surface
+    /// (the oriented mesh's pseudo-normals tell inside from outside; the projection looks as
+    /// far as the diagonal of the body's box, which every inside point is within).
+    pub fn overlaps(&self, x: Vec3, gap: f64) -> bool {
+        let aabb = self.surface.local_aabb();
+        let reach = (aabb.maxs - aabb.mins).length() + gap;
+        let l = self.to_local(x);
+        let q = Vector::new(l[0], l[1], l[2]);
+        self.surface.project_local_point_with_max_dist(q, false, reach).is_some_and(|p| p.is_inside || (p.point - q).length() <= gap)
     }
 
     /// Velocity of the body at world point x.

@@ -17,6 +17,8 @@
 
 use std::path::Path;
 
+use rayon::prelude::*;
+
 use crate::case::{Case, TensileFailure, Erosion, FarEdges, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
@@ -306,7 +308,7 @@ pub fn characteristic_length(case: &Case) -> f64 {
 pub fn sheet_extent(case: &Case, breadth: f64) -> (f64, f64) {
     let sheet = &case.fe.sheet;
     let lc = characteristic_length(case);
-    let path = sheet.bow_gap + case.ship.speed * case.run.end_time;
+    let path = sheet.bow_in_ice + sheet.bow_gap + case.ship.speed * case.run.end_time;
     (sheet.length.unwrap_or(path + 2.0 * lc), sheet.width.unwrap_or(breadth + 4.0 * lc))
 }
 
@@ -416,13 +418,15 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
         .ok_or_else(|| MeshError(format!("hull: no part of the hull meets the ice (ship.draught = {draught}, channel {channel:.2} m wide)")))?;
     let grading = Grading::of(case);
     let lc = characteristic_length(case);
+    // The stem's path in the sheet: its start `bow_in_ice` in and its travel.
+    let bow_in_ice = case.fe.sheet.bow_in_ice;
     let travel = case.ship.speed * case.run.end_time;
-    let xs = grading.lines(0.0, length, case.fe.sheet.bow_gap + travel + lc);
+    let xs = grading.lines(0.0, length, case.fe.sheet.bow_gap + bow_in_ice + travel + lc);
     let zs = uniform_lines(z_bottom, h, case.fe.layers);
     // The refined core across the track: the breadth of the hull that enters the ice (with one
     // element of margin) and l_c / 2 beyond each side, where the breaking arcs (radius about
     // l_c / 2, models.md section 2) reach.
-    let y_core = swept_half_breadth(&surface, fore - travel - es, z_bottom + h + to_hull) + 0.5 * lc;
+    let y_core = swept_half_breadth(&surface, fore - bow_in_ice - travel - es, z_bottom + h + to_hull) + 0.5 * lc;
     let mut mesh = if channel == 0.0 {
         // An even count puts a node line on y = 0, the stem's plane, where the bow meets the ice
         // first: with an odd one (105 across at 0.8 m) the stem met the ice face between two
@@ -442,6 +446,11 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
         m.append(&block_on_lines(&xs, &outer, &zs)?);
         m
     };
+    let position = [bow_in_ice - case.fe.sheet.bow_gap - fore, 0.0, -to_hull];
+    let mut hull = RigidBody::from_surface(HULL, &surface, position).map_err(|e| MeshError(e.to_string()))?;
+    if bow_in_ice > 0.0 {
+        mesh = notch(&mesh, &hull, case.fe.sheet.bow_gap);
+    }
     let tol = 1e-6 * es;
     let mut velocity_bcs = Vec::new();
     if case.fe.sheet.far_edges == FarEdges::Fixed {
@@ -449,8 +458,6 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
         mesh.node_sets.insert("far_edges".into(), edges.clone());
         velocity_bcs.push(VelocityBc { name: "far_edges".into(), nodes: edges, components: [true, true, false], velocity: [0.0; 3], ramp_time: 0.0 });
     }
-    let position = [-case.fe.sheet.bow_gap - fore, 0.0, -to_hull];
-    let mut hull = RigidBody::from_surface(HULL, &surface, position).map_err(|e| MeshError(e.to_string()))?;
     hull.velocity = [case.ship.speed, 0.0, 0.0];
     hull.bow_from_x = Some(fore_shoulder_x(&surface));
     let model = Model {
@@ -468,6 +475,16 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
     // behind its top face.
     let depth = es.min(h / case.fe.layers as f64);
     Ok(Setup { model, bodies: vec![(hull, contact(case, depth))] })
+}
+
+/// The sheet less the bricks that the hull at its start overlaps (`fe.sheet.bow_in_ice`): every
+/// brick with a node inside the hull or within `gap` of its surface. The notch follows the hull
+/// to the brick size (a stair of bricks along the flanks, the gap at the closest node); the
+/// ice around it is intact, as after a bow that has cut its way in, without the broken pieces.
+fn notch(mesh: &Mesh, hull: &RigidBody, gap: f64) -> Mesh {
+    let overlapped: Vec<bool> = mesh.coords.par_iter().map(|&p| hull.overlaps(p, gap)).collect();
+    let keep: Vec<usize> = (0..mesh.n_elements()).filter(|&e| !mesh.hexes[e].iter().any(|&n| overlapped[n as usize])).collect();
+    crate::fe::mesh::compact(mesh, &keep)
 }
 
 #[cfg(test)]
@@ -505,6 +522,43 @@ mod tests {
         assert!(coords.iter().any(|p| p[1].abs() < 1e-9), "no node on y = 0");
         let across = coords.iter().map(|p| (p[1] * 1e6).round() as i64).collect::<std::collections::BTreeSet<_>>().len() - 1;
         assert_eq!(across % 2, 0, "{across} divisions across");
+    }
+
+    /// `fe.sheet.bow_in_ice`: the hull starts in a notch of its own shape. No node of the sheet
+    /// lies inside the hull or within `bow_gap` of it, and along node lines across the bow the
+    /// innermost node is outside the hull's half-breadth at the ice's top by at most one and a
+    /// half elements (the stair of bricks: one element across, and the flank's tan(21 deg) of
+    /// an element along x), the same on both sides. Without it nothing is cut.
+    #[test]
+    fn bow_in_ice_starts_the_hull_in_a_notch_of_its_shape() {
+        let text = |d: f64| format!("mode = \"fe\"\n[fe]\nscenario = \"ship\"\nelement_size = 1.0\n[fe.sheet]\nlength = 40.0\nwidth = 40.0\nbow_in_ice = {d}\n");
+        let (d, es) = (30.0, 1.0);
+        let loaded = crate::case::load_str(&text(d), "notch.toml", &[]).unwrap();
+        let setup = build(&loaded.case, None).unwrap();
+        let (mesh, hull) = (&setup.model.mesh, &setup.bodies[0].0);
+        let gap = loaded.case.fe.sheet.bow_gap;
+        assert!(mesh.coords.iter().all(|&p| !hull.overlaps(p, gap * (1.0 - 1e-9))), "a node overlaps the hull at t = 0");
+        let surface = hull_surface(&loaded.case.ship, None).unwrap();
+        let z_top = mesh.coords.iter().map(|p| p[2]).fold(f64::NEG_INFINITY, f64::max);
+        let stem = d - gap;
+        let xs = lines_along(&mesh.coords, 0);
+        for behind in [3.0, 8.0, 15.0, 25.0] {
+            let x = *xs.iter().min_by(|a, b| (*a - (stem - behind)).abs().total_cmp(&(*b - (stem - behind)).abs())).unwrap();
+            let local = hull.to_local([x, 0.0, z_top]);
+            let half_breadth = swept_half_breadth(&surface, local[0], local[2]);
+            let innermost = |sign: f64| {
+                let on_line = mesh.coords.iter().filter(|p| (p[0] - x).abs() < 1e-9 && (p[2] - z_top).abs() < 1e-9 && sign * p[1] >= 0.0);
+                on_line.map(|p| p[1].abs()).fold(f64::INFINITY, f64::min)
+            };
+            let (port, starboard) = (innermost(1.0), innermost(-1.0));
+            assert!((port - starboard).abs() < 1e-9, "x = {x}: notch edges at {port} and -{starboard}");
+            let clearance = port - half_breadth;
+            assert!(clearance > 0.0 && clearance <= 1.5 * es, "x = {x} ({behind} m behind the stem): edge {port:.3} m, hull {half_breadth:.3} m");
+        }
+        let cells = |m: &Mesh| (0..3).map(|axis| lines_along(&m.coords, axis).len() - 1).product::<usize>();
+        assert!(mesh.n_elements() < cells(mesh), "nothing cut");
+        let whole = build(&crate::case::load_str(&text(0.0), "whole.toml", &[]).unwrap().case, None).unwrap();
+        assert_eq!(whole.model.mesh.n_elements(), cells(&whole.model.mesh), "bow_in_ice = 0 cut the sheet");
     }
 
     /// Distinct node coordinates along one axis.

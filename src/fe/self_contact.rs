@@ -139,11 +139,11 @@ impl SelfContact {
                     let (face, prepared) = (&faces[f], &triangles[slot[f] as usize]);
                     let q = face.nodes;
                     for (tri, prepared) in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]].into_iter().zip(prepared) {
-                        let hit = prepared
-                            .and_then(|t| t.behind(x[n], p.depth, NODE_EDGE_TOLERANCE))
-                            .filter(|_| inside_brick(x[n], &hexes[face.elements[0] as usize], x));
+                        // The brick test last: only a hit shallower than the best so far
+                        // can change the answer.
+                        let hit = prepared.and_then(|t| t.behind(x[n], p.depth, NODE_EDGE_TOLERANCE));
                         if let Some((depth, w, normal)) = hit {
-                            if best.is_none_or(|b| depth < b.0) {
+                            if best.is_none_or(|b| depth < b.0) && inside_brick(x[n], &hexes[face.elements[0] as usize], x) {
                                 best = Some((depth, tri, w, normal, sibling));
                             }
                         }
