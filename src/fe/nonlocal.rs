@@ -28,6 +28,8 @@
 
 use std::collections::BTreeMap;
 
+use rayon::prelude::*;
+
 use crate::fe::element;
 use crate::fe::hex8::Vec3;
 use crate::fe::material::{self, MaterialPoint, Sym};
@@ -42,10 +44,9 @@ pub struct NonlocalTrigger {
     neighbours: Vec<(u32, f64)>,
     /// Scratch of `tensions`, reused across steps: per brick its index in `samples` (u32::MAX
     /// where not sampled in this call); the sampled bricks' corner stresses (None for a dead
-    /// brick) and, at the same index, their largest `principal_bound` (NaN for a dead brick).
+    /// brick) and their largest `principal_bound` (NaN for a dead brick).
     slot: Vec<u32>,
-    samples: Vec<(u32, Option<[Sym; 8]>)>,
-    bounds: Vec<f64>,
+    samples: Vec<(Option<[Sym; 8]>, f64)>,
 }
 
 /// What the trigger reads of one brick in a step.
@@ -60,7 +61,7 @@ pub struct BrickSample<'a> {
 
 impl NonlocalTrigger {
     pub fn new(radius: f64) -> Self {
-        NonlocalTrigger { radius, offsets: Vec::new(), neighbours: Vec::new(), slot: Vec::new(), samples: Vec::new(), bounds: Vec::new() }
+        NonlocalTrigger { radius, offsets: Vec::new(), neighbours: Vec::new(), slot: Vec::new(), samples: Vec::new() }
     }
 
     /// Builds the neighbourhoods from the bricks' reference nodes and initial volumes: a grid
@@ -119,60 +120,64 @@ impl NonlocalTrigger {
     pub fn tensions<'a>(
         &mut self,
         flagged: &[u32],
-        eligible: impl Fn(u32) -> bool,
-        sample: impl Fn(u32) -> BrickSample<'a>,
+        eligible: impl Fn(u32) -> bool + Sync,
+        sample: impl Fn(u32) -> BrickSample<'a> + Sync,
         e_plate: f64,
         strength: f64,
     ) -> Vec<(u32, Vec3)> {
         let mut candidates: Vec<u32> = flagged.iter().flat_map(|&f| self.neighbours_of(f).iter().map(|&(j, _)| j)).collect();
         candidates.sort_unstable();
         candidates.dedup();
-        let mut out = Vec::new();
-        for &e in &candidates {
-            if !eligible(e) {
-                continue;
-            }
-            let range = self.offsets[e as usize] as usize..self.offsets[e as usize + 1] as usize;
-            for &(j, _) in &self.neighbours[range.clone()] {
-                if self.slot[j as usize] == u32::MAX {
-                    self.slot[j as usize] = self.samples.len() as u32;
-                    let s = sample(j);
-                    let stresses = s.alive.then(|| element::corner_stresses(s.mp, s.hourglass, &s.x, e_plate, s.bending));
-                    self.bounds.push(stresses.map_or(f64::NAN, |c| c.iter().map(principal_bound).fold(f64::NEG_INFINITY, f64::max)));
-                    self.samples.push((j, stresses));
-                }
-            }
-            let near = &self.neighbours[range];
-            // The largest principal stress of a mean is at most the mean of the bounds
-            // (both are convex): most candidates are dismissed without the tensor sums.
-            let (mut weight, mut bound) = (0.0, 0.0);
-            for &(j, w) in near {
-                let b = self.bounds[self.slot[j as usize] as usize];
-                if !b.is_nan() {
-                    weight += w;
-                    bound += w * b;
-                }
-            }
-            if weight <= 0.0 || bound < weight * strength * (1.0 - 1e-9) {
-                continue;
-            }
-            let mut sum = [[0.0; 6]; 8];
-            for &(j, w) in near {
-                let Some(stresses) = &self.samples[self.slot[j as usize] as usize].1 else { continue };
-                for (acc, t) in sum.iter_mut().zip(stresses.iter()) {
-                    for k in 0..6 {
-                        acc[k] += w * t[k];
+        candidates.retain(|&e| eligible(e));
+        // Every brick in a candidate's neighbourhood is sampled once, in parallel.
+        let mut sampled: Vec<u32> = candidates.iter().flat_map(|&e| self.neighbours_of(e).iter().map(|&(j, _)| j)).collect();
+        sampled.sort_unstable();
+        sampled.dedup();
+        sampled
+            .par_iter()
+            .map(|&j| {
+                let s = sample(j);
+                let stresses = s.alive.then(|| element::corner_stresses(s.mp, s.hourglass, &s.x, e_plate, s.bending));
+                let bound = stresses.map_or(f64::NAN, |c| c.iter().map(principal_bound).fold(f64::NEG_INFINITY, f64::max));
+                (stresses, bound)
+            })
+            .collect_into_vec(&mut self.samples);
+        for (i, &j) in sampled.iter().enumerate() {
+            self.slot[j as usize] = i as u32;
+        }
+        let (slot, samples) = (&self.slot, &self.samples);
+        let out = candidates
+            .par_iter()
+            .filter_map(|&e| {
+                let near = self.neighbours_of(e);
+                // The largest principal stress of a mean is at most the mean of the bounds
+                // (both are convex): most candidates are dismissed without the tensor sums.
+                let (mut weight, mut bound) = (0.0, 0.0);
+                for &(j, w) in near {
+                    let b = samples[slot[j as usize] as usize].1;
+                    if !b.is_nan() {
+                        weight += w;
+                        bound += w * b;
                     }
                 }
-            }
-            if let Some(normal) = element::worst_corner(&sum.map(|t| t.map(|c| c / weight)), strength) {
-                out.push((e, normal));
-            }
-        }
-        for (j, _) in self.samples.drain(..) {
+                if weight <= 0.0 || bound < weight * strength * (1.0 - 1e-9) {
+                    return None;
+                }
+                let mut sum = [[0.0; 6]; 8];
+                for &(j, w) in near {
+                    let Some(stresses) = &samples[slot[j as usize] as usize].0 else { continue };
+                    for (acc, t) in sum.iter_mut().zip(stresses.iter()) {
+                        for k in 0..6 {
+                            acc[k] += w * t[k];
+                        }
+                    }
+                }
+                element::worst_corner(&sum.map(|t| t.map(|c| c / weight)), strength).map(|normal| (e, normal))
+            })
+            .collect();
+        for &j in &sampled {
             self.slot[j as usize] = u32::MAX;
         }
-        self.bounds.clear();
         out
     }
 }

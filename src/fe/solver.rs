@@ -894,7 +894,8 @@ impl Simulation {
                 bending: physical && !st.mp.failed && !st.mp.cracked(),
             }
         };
-        trigger.tensions(&flagged, eligible, sample, e_plate, material.tensile_strength())
+        let strength = material.tensile_strength();
+        self.pool.install(|| trigger.tensions(&flagged, eligible, sample, e_plate, strength))
     }
 
     /// Appends the nodes split from `parents` (the bricks already point at them): each copy
