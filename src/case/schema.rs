@@ -514,8 +514,9 @@ pub struct SheetScenario {
     /// How far the hull starts forward of that position, m (0: before the ice edge). With
     /// `bow_in_ice` > 0 the stem starts `bow_in_ice - bow_gap` into the sheet, in a notch of the
     /// hull's shape: the bricks with a node inside the hull or within `bow_gap` of it are left
-    /// out (`fe::scenario::notch`), so that a slow run has the whole bow in the ice from the
-    /// start instead of after the bow's length of travel (50 m for the Uikku).
+    /// out (`fe::scenario::notch`): the whole bow meets the ice from the start instead of after
+    /// the bow's length of travel (50 m for the Uikku). A study option: on test 301 it loads
+    /// the unbroken flank at once (docs/fe-model.md "Hull").
     pub bow_in_ice: f64,
     /// Far end and outer sides of the sheet: fixed in the horizontal plane, or free.
     pub far_edges: FarEdges,

@@ -17,8 +17,6 @@
 
 use std::path::Path;
 
-use rayon::prelude::*;
-
 use crate::case::{Case, TensileFailure, Erosion, FarEdges, HourglassForm as CaseHourglass, MaterialModel as CaseMaterial, PenaltyForm, Scenario};
 use crate::fe::contact::{Friction, PenaltyStiffness, RigidContact};
 use crate::fe::element::{HourglassForm, KernelParams};
@@ -482,7 +480,7 @@ fn ship(case: &Case, hull_path: Option<&Path>) -> Result<Setup, MeshError> {
 /// to the brick size (a stair of bricks along the flanks, the gap at the closest node); the
 /// ice around it is intact, as after a bow that has cut its way in, without the broken pieces.
 fn notch(mesh: &Mesh, hull: &RigidBody, gap: f64) -> Mesh {
-    let overlapped: Vec<bool> = mesh.coords.par_iter().map(|&p| hull.overlaps(p, gap)).collect();
+    let overlapped: Vec<bool> = mesh.coords.iter().map(|&p| hull.overlaps(p, gap)).collect();
     let keep: Vec<usize> = (0..mesh.n_elements()).filter(|&e| !mesh.hexes[e].iter().any(|&n| overlapped[n as usize])).collect();
     crate::fe::mesh::compact(mesh, &keep)
 }
