@@ -652,6 +652,20 @@ pub fn corner_stresses(mp: &MaterialPoint, q: &[Vec3; 4], x: &[Vec3; 8], e_plate
     })
 }
 
+/// An upper bound of the largest principal stress at every one of the 8 `corner_stresses`,
+/// cheap beside them (for `fe::nonlocal`'s first filter): the centre's bound
+/// `largest_eigenvalue_bound` - p plus, with `bending`, the `fibre_reach` of the hourglass
+/// displacements `q`. A corner stress is the centre stress plus a diagonal of axial stresses in
+/// the local frame, each at most the reach, so by Weyl's inequality its largest eigenvalue is
+/// at most the centre's plus the reach.
+pub fn corner_bound(mp: &MaterialPoint, q: &[Vec3; 4], x: &[Vec3; 8], e_plate: f64, bending: bool) -> f64 {
+    let centre = largest_eigenvalue_bound(&mp.deviator) - mp.pressure;
+    if !bending {
+        return centre;
+    }
+    centre + fibre_reach(q, hex8::edge_lengths(&hex8::centre_jacobian(x)), e_plate)
+}
+
 /// Largest principal stress at the brick's 8 corners, where its extreme fibres are: the centre
 /// stress plus the axial stresses of the bending hourglass modes, and its direction if it
 /// reaches `strength`. Mode xi_j xi_l with local displacements Q = 8 delta (`physical_stiffness`)
@@ -751,6 +765,10 @@ mod tests {
         let local = corner_tension(&mp, &q, frame, a, e_plate, peak * 0.999999).expect("at the peak");
         let mean = worst_corner(&corners, peak * 0.999999).expect("at the peak");
         assert!(hex8::dot(local, mean).abs() > 1.0 - 1e-9, "{local:?} vs {mean:?}");
+        // The cheap bound holds every corner's largest principal stress, with and without bending.
+        assert!(corner_bound(&mp, &q, &x, e_plate, true) >= peak, "bound {} below {peak}", corner_bound(&mp, &q, &x, e_plate, true));
+        let centre_1 = largest_eigenvalue(&mp.deviator) - mp.pressure;
+        assert!(corner_bound(&mp, &q, &x, e_plate, false) >= centre_1 - 1e-9);
         // Without bending every corner holds the centre stress.
         let centre = corner_stresses(&mp, &q, &x, e_plate, false);
         let full = [mp.deviator[0] - mp.pressure, mp.deviator[1] - mp.pressure, mp.deviator[2] - mp.pressure, mp.deviator[3], mp.deviator[4], mp.deviator[5]];

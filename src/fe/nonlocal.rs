@@ -42,11 +42,13 @@ pub struct NonlocalTrigger {
     /// Per brick, the slice of `neighbours` that holds its (brick, weight) pairs, itself included.
     offsets: Vec<u32>,
     neighbours: Vec<(u32, f64)>,
-    /// Scratch of `tensions`, reused across steps: per brick its index in `samples` (u32::MAX
-    /// where not sampled in this call); the sampled bricks' corner stresses (None for a dead
-    /// brick) and their largest `principal_bound` (NaN for a dead brick).
+    /// Scratch of `tensions`, reused across steps: per brick its index in the list `gather`
+    /// made last (u32::MAX where not in it); the sampled bricks' corner stresses (None for a
+    /// dead brick) and their largest `principal_bound` (NaN for a dead brick).
     slot: Vec<u32>,
     samples: Vec<(Option<[Sym; 8]>, f64)>,
+    /// Scratch of the first filter: the sampled bricks' `element::corner_bound` (NaN: dead).
+    bounds: Vec<f64>,
 }
 
 /// What the trigger reads of one brick in a step.
@@ -61,7 +63,7 @@ pub struct BrickSample<'a> {
 
 impl NonlocalTrigger {
     pub fn new(radius: f64) -> Self {
-        NonlocalTrigger { radius, offsets: Vec::new(), neighbours: Vec::new(), slot: Vec::new(), samples: Vec::new() }
+        NonlocalTrigger { radius, offsets: Vec::new(), neighbours: Vec::new(), slot: Vec::new(), samples: Vec::new(), bounds: Vec::new() }
     }
 
     /// Builds the neighbourhoods from the bricks' reference nodes and initial volumes: a grid
@@ -113,6 +115,45 @@ impl NonlocalTrigger {
         &self.neighbours[self.offsets[e as usize] as usize..self.offsets[e as usize + 1] as usize]
     }
 
+    /// The bricks in the neighbourhoods of `bricks`, each once, in the order first met (no sort:
+    /// 3,000 neighbourhoods hold 60,000 entries late in test 303), with `slot` set to each one's
+    /// index in the list; `release` clears the slots.
+    fn gather(&mut self, bricks: &[u32]) -> Vec<u32> {
+        let mut near = Vec::new();
+        for &e in bricks {
+            let (from, to) = (self.offsets[e as usize] as usize, self.offsets[e as usize + 1] as usize);
+            for &(j, _) in &self.neighbours[from..to] {
+                let slot = &mut self.slot[j as usize];
+                if *slot == u32::MAX {
+                    *slot = near.len() as u32;
+                    near.push(j);
+                }
+            }
+        }
+        near
+    }
+
+    fn release(&mut self, bricks: &[u32]) {
+        for &j in bricks {
+            self.slot[j as usize] = u32::MAX;
+        }
+    }
+
+    /// Whether brick e's mean can reach `strength`, given an upper bound of each neighbour's
+    /// largest principal stress (NaN for a dead brick, left out of the mean): the bounds'
+    /// weighted mean must reach it (less a hair for round-off).
+    fn may_reach(&self, e: u32, bound: impl Fn(u32) -> f64, strength: f64) -> bool {
+        let (mut weight, mut sum) = (0.0, 0.0);
+        for &(j, w) in self.neighbours_of(e) {
+            let b = bound(j);
+            if !b.is_nan() {
+                weight += w;
+                sum += w * b;
+            }
+        }
+        weight > 0.0 && sum >= weight * strength * (1.0 - 1e-9)
+    }
+
     /// The bricks whose mean stress reaches `strength` and its principal direction, in brick
     /// order, among the neighbourhoods of the bricks the local trigger `flagged` (ascending).
     /// `eligible` tells which bricks may crack at all (alive, intact material); `sample` gives a
@@ -125,14 +166,25 @@ impl NonlocalTrigger {
         e_plate: f64,
         strength: f64,
     ) -> Vec<(u32, Vec3)> {
-        let mut candidates: Vec<u32> = flagged.iter().flat_map(|&f| self.neighbours_of(f).iter().map(|&(j, _)| j)).collect();
+        let mut candidates = self.gather(flagged);
+        self.release(&candidates);
         candidates.sort_unstable();
-        candidates.dedup();
         candidates.retain(|&e| eligible(e));
-        // Every brick in a candidate's neighbourhood is sampled once, in parallel.
-        let mut sampled: Vec<u32> = candidates.iter().flat_map(|&e| self.neighbours_of(e).iter().map(|&(j, _)| j)).collect();
-        sampled.sort_unstable();
-        sampled.dedup();
+        // First filter: the mean of the cheap bounds (`element::corner_bound`) of a candidate's
+        // neighbourhood bounds its mean's largest principal stress too. Late in test 303 with
+        // cracks (52 s) 550 flagged bricks a step give 3,000 candidates and 4,400 bricks
+        // to sample; only the candidates this filter keeps have their neighbourhoods sampled.
+        let near = self.gather(&candidates);
+        near.par_iter()
+            .map(|&j| {
+                let s = sample(j);
+                if s.alive { element::corner_bound(s.mp, s.hourglass, &s.x, e_plate, s.bending) } else { f64::NAN }
+            })
+            .collect_into_vec(&mut self.bounds);
+        candidates.retain(|&e| self.may_reach(e, |j| self.bounds[self.slot[j as usize] as usize], strength));
+        self.release(&near);
+        // Every brick in a remaining candidate's neighbourhood is sampled once, in parallel.
+        let sampled = self.gather(&candidates);
         sampled
             .par_iter()
             .map(|&j| {
@@ -142,27 +194,17 @@ impl NonlocalTrigger {
                 (stresses, bound)
             })
             .collect_into_vec(&mut self.samples);
-        for (i, &j) in sampled.iter().enumerate() {
-            self.slot[j as usize] = i as u32;
-        }
         let (slot, samples) = (&self.slot, &self.samples);
         let out = candidates
             .par_iter()
             .filter_map(|&e| {
-                let near = self.neighbours_of(e);
                 // The largest principal stress of a mean is at most the mean of the bounds
                 // (both are convex): most candidates are dismissed without the tensor sums.
-                let (mut weight, mut bound) = (0.0, 0.0);
-                for &(j, w) in near {
-                    let b = samples[slot[j as usize] as usize].1;
-                    if !b.is_nan() {
-                        weight += w;
-                        bound += w * b;
-                    }
-                }
-                if weight <= 0.0 || bound < weight * strength * (1.0 - 1e-9) {
+                if !self.may_reach(e, |j| samples[slot[j as usize] as usize].1, strength) {
                     return None;
                 }
+                let near = self.neighbours_of(e);
+                let weight: f64 = near.iter().filter(|&&(j, _)| samples[slot[j as usize] as usize].0.is_some()).map(|&(_, w)| w).sum();
                 let mut sum = [[0.0; 6]; 8];
                 for &(j, w) in near {
                     let Some(stresses) = &samples[slot[j as usize] as usize].0 else { continue };
@@ -175,9 +217,7 @@ impl NonlocalTrigger {
                 element::worst_corner(&sum.map(|t| t.map(|c| c / weight)), strength).map(|normal| (e, normal))
             })
             .collect();
-        for &j in &sampled {
-            self.slot[j as usize] = u32::MAX;
-        }
+        self.release(&sampled);
         out
     }
 }
