@@ -24,7 +24,11 @@
 //!
 //! Only bricks within r of one the local trigger flags can reach the strength on the mean (the
 //! largest principal stress is convex, so that of a mean is at most the largest of the terms'):
-//! the element pass still flags, and only their neighbourhoods are averaged.
+//! the element pass still flags, and only their neighbourhoods are averaged. Two filters, each
+//! by the same convexity (the mean of upper bounds of the terms bounds the mean's largest
+//! principal stress), dismiss most candidates before the tensor sums: a cheap bound per brick
+//! (`element::corner_bound`) before the corner stresses are sampled, then the corner stresses'
+//! `principal_bound`.
 
 use std::collections::BTreeMap;
 
