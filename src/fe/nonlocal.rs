@@ -145,8 +145,9 @@ impl NonlocalTrigger {
 
     /// Whether brick e's mean can reach `strength`, given an upper bound of each neighbour's
     /// largest principal stress (NaN for a dead brick, left out of the mean): the bounds'
-    /// weighted mean must reach it (less a hair for round-off).
-    fn may_reach(&self, e: u32, bound: impl Fn(u32) -> f64, strength: f64) -> bool {
+    /// weighted mean must reach it (less a hair for round-off). Some(the live neighbours'
+    /// weight) if it can.
+    fn may_reach(&self, e: u32, bound: impl Fn(u32) -> f64, strength: f64) -> Option<f64> {
         let (mut weight, mut sum) = (0.0, 0.0);
         for &(j, w) in self.neighbours_of(e) {
             let b = bound(j);
@@ -155,7 +156,7 @@ impl NonlocalTrigger {
                 sum += w * b;
             }
         }
-        weight > 0.0 && sum >= weight * strength * (1.0 - 1e-9)
+        (weight > 0.0 && sum >= weight * strength * (1.0 - 1e-9)).then_some(weight)
     }
 
     /// The bricks whose mean stress reaches `strength` and its principal direction, in brick
@@ -185,7 +186,7 @@ impl NonlocalTrigger {
                 if s.alive { element::corner_bound(s.mp, s.hourglass, &s.x, e_plate, s.bending) } else { f64::NAN }
             })
             .collect_into_vec(&mut self.bounds);
-        candidates.retain(|&e| self.may_reach(e, |j| self.bounds[self.slot[j as usize] as usize], strength));
+        candidates.retain(|&e| self.may_reach(e, |j| self.bounds[self.slot[j as usize] as usize], strength).is_some());
         self.release(&near);
         // Every brick in a remaining candidate's neighbourhood is sampled once, in parallel.
         let sampled = self.gather(&candidates);
@@ -204,13 +205,9 @@ impl NonlocalTrigger {
             .filter_map(|&e| {
                 // The largest principal stress of a mean is at most the mean of the bounds
                 // (both are convex): most candidates are dismissed without the tensor sums.
-                if !self.may_reach(e, |j| samples[slot[j as usize] as usize].1, strength) {
-                    return None;
-                }
-                let near = self.neighbours_of(e);
-                let weight: f64 = near.iter().filter(|&&(j, _)| samples[slot[j as usize] as usize].0.is_some()).map(|&(_, w)| w).sum();
+                let weight = self.may_reach(e, |j| samples[slot[j as usize] as usize].1, strength)?;
                 let mut sum = [[0.0; 6]; 8];
-                for &(j, w) in near {
+                for &(j, w) in self.neighbours_of(e) {
                     let Some(stresses) = &samples[slot[j as usize] as usize].0 else { continue };
                     for (acc, t) in sum.iter_mut().zip(stresses.iter()) {
                         for k in 0..6 {
