@@ -64,13 +64,18 @@ def area_weighted_median(np, areas):
     return a[np.searchsorted(cum, 0.5 * cum[-1])]
 
 
-def thickness(f):
+def case(f):
+    """The run's case as a dict (the TOML results.h5 stores in /case)."""
     import tomllib
 
     text = f["case"].attrs["toml"]
     if isinstance(text, bytes):
         text = text.decode()
-    return tomllib.loads(text)["ice"]["thickness"]
+    return tomllib.loads(text)
+
+
+def thickness(f):
+    return case(f)["ice"]["thickness"]
 
 
 def main():

@@ -30,15 +30,6 @@ G = 9.81
 UIKKU_DRAUGHT = 9.5
 
 
-def case_of(f):
-    import tomllib
-
-    text = f["case"].attrs["toml"]
-    if isinstance(text, bytes):
-        text = text.decode()
-    return tomllib.loads(text)
-
-
 def history_column(f, name):
     cols = f["time_history"].attrs["columns"]
     if isinstance(cols, bytes):
@@ -65,7 +56,7 @@ def main():
     if not path.exists():
         sys.exit(f"{path}: no such file")
     with h5py.File(path, "r") as f:
-        case = case_of(f)
+        case = ice_pieces.case(f)
         ice, water = case.get("ice", {}), case.get("water", {})
         h = ice["thickness"]
         rho_i = case.get("fe", {}).get("material", {}).get("density", ice.get("density", 910.0))
